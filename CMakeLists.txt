@@ -1,0 +1,123 @@
+cmake_minimum_required(VERSION 3.16)
+project(polardot VERSION 0.1.0 LANGUAGES CXX)
+
+# The dot product of two vectors in polar coordinates (Romaniuk, Romaniuk and
+# Blagodyr, Fig. 2): RTL in rtl/, golden model in golden/, Verilator harness
+# and tools in sim/, Catch2 tests in tb/.
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_package(verilator 5.0 REQUIRED HINTS $ENV{VERILATOR_ROOT} /usr/share/verilator)
+find_package(CLI11 REQUIRED)
+find_package(Catch2 REQUIRED)
+find_package(Threads REQUIRED)
+
+set(POLARDOT_RTL_DIR ${CMAKE_SOURCE_DIR}/rtl)
+set(POLARDOT_PROM_DIR ${CMAKE_SOURCE_DIR}/rtl/prom)
+set(POLARDOT_RTL_COMMON
+    ${POLARDOT_RTL_DIR}/polardot_rom.v
+    ${POLARDOT_RTL_DIR}/polardot_cos.v
+    ${POLARDOT_RTL_DIR}/polardot_combine.v)
+
+# Warnings for the project's own C++ (not for Verilator's generated code).
+add_library(polardot_warnings INTERFACE)
+target_compile_options(polardot_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
+
+# ---------------------------------------------------------------- golden model
+add_library(polardot_golden STATIC
+    golden/src/widths.cpp
+    golden/src/cos_table.cpp
+    golden/src/golden.cpp
+    golden/src/reference.cpp
+    golden/src/angles.cpp
+    golden/src/prom_hex.cpp
+    golden/src/output_file.cpp
+    golden/src/fig2_cycle_model.cpp)
+target_include_directories(polardot_golden PUBLIC golden/include)
+target_link_libraries(polardot_golden PRIVATE polardot_warnings)
+
+add_executable(polardot-prom golden/tools/polardot_prom.cpp)
+target_link_libraries(polardot-prom PRIVATE polardot_golden CLI11::CLI11 polardot_warnings)
+
+# ---------------------------------------------------------------- Verilated models
+# One static library holds every Verilated build; each parameter set is its
+# own class (PREFIX), with PROM1 loaded from the committed table by absolute
+# path.
+add_library(polardot_vmodels STATIC)
+set(POLARDOT_WIDTH_SETS "12:12" "8:8" "10:14")
+foreach(widths IN LISTS POLARDOT_WIDTH_SETS)
+  string(REPLACE ":" ";" pair ${widths})
+  list(GET pair 0 angle_w)
+  list(GET pair 1 cos_w)
+  set(tag a${angle_w}_c${cos_w})
+  verilate(polardot_vmodels
+    SOURCES ${POLARDOT_RTL_COMMON} ${POLARDOT_RTL_DIR}/polardot_fig2.v
+    TOP_MODULE polardot_fig2
+    PREFIX Vpolardot_fig2_${tag}
+    TRACE
+    VERILATOR_ARGS -O3 --x-assign fast --x-initial unique
+                   -GANGLE_W=${angle_w} -GCOS_W=${cos_w}
+                   "-GPROM_FILE=\"${POLARDOT_PROM_DIR}/polardot_cos_${tag}.hex\"")
+endforeach()
+target_compile_features(polardot_vmodels PUBLIC cxx_std_17)
+# Verilator's own headers are not ours to warn about.
+target_include_directories(polardot_vmodels SYSTEM PUBLIC
+    ${VERILATOR_ROOT}/include ${VERILATOR_ROOT}/include/vltstd)
+target_link_libraries(polardot_vmodels PUBLIC Threads::Threads)
+
+# ---------------------------------------------------------------- sim library and tools
+add_library(polardot_sim STATIC
+    sim/src/stimulus.cpp
+    sim/src/scoreboard.cpp
+    sim/src/stream.cpp
+    sim/src/vector_io.cpp
+    sim/src/summary.cpp)
+target_include_directories(polardot_sim PUBLIC sim/include)
+target_link_libraries(polardot_sim PUBLIC polardot_golden PRIVATE polardot_warnings)
+
+add_executable(polardot-sim sim/polardot_sim.cpp)
+target_link_libraries(polardot-sim PRIVATE polardot_sim polardot_vmodels CLI11::CLI11 polardot_warnings)
+
+# ---------------------------------------------------------------- tests
+include(CTest)
+include(Catch)
+if(BUILD_TESTING)
+  add_library(polardot_catch_main STATIC tb/catch_main.cpp)
+  target_link_libraries(polardot_catch_main PUBLIC Catch2::Catch2)
+
+  add_executable(test_golden tb/test_golden.cpp tb/test_vector_io.cpp)
+  target_link_libraries(test_golden PRIVATE polardot_sim polardot_catch_main polardot_warnings)
+  catch_discover_tests(test_golden TEST_PREFIX "golden: ")
+
+  add_executable(test_prom_files tb/test_prom_files.cpp)
+  target_link_libraries(test_prom_files PRIVATE polardot_golden polardot_catch_main polardot_warnings)
+  target_compile_definitions(test_prom_files PRIVATE POLARDOT_PROM_DIR="${POLARDOT_PROM_DIR}")
+  catch_discover_tests(test_prom_files TEST_PREFIX "prom: ")
+
+  add_executable(test_fig2 tb/test_fig2.cpp)
+  target_link_libraries(test_fig2 PRIVATE polardot_sim polardot_vmodels polardot_catch_main polardot_warnings)
+  catch_discover_tests(test_fig2 TEST_PREFIX "fig2: " PROPERTIES TIMEOUT 900)
+
+  add_executable(test_cli tb/test_cli.cpp)
+  target_link_libraries(test_cli PRIVATE polardot_sim polardot_catch_main polardot_warnings)
+  target_compile_definitions(test_cli PRIVATE
+      POLARDOT_SIM_EXE="$<TARGET_FILE:polardot-sim>"
+      POLARDOT_PROM_EXE="$<TARGET_FILE:polardot-prom>"
+      POLARDOT_PROM_DIR="${POLARDOT_PROM_DIR}")
+  add_dependencies(test_cli polardot-sim polardot-prom)
+  catch_discover_tests(test_cli TEST_PREFIX "cli: ")
+
+  add_test(NAME lint.verilator_wall
+           COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/lint.sh)
+  add_test(NAME synth.fig2_ice40
+           COMMAND bash ${CMAKE_SOURCE_DIR}/synth/synth.sh --check
+                   --out ${CMAKE_BINARY_DIR}/synth)
+  set_tests_properties(synth.fig2_ice40
+                       PROPERTIES TIMEOUT 600)
+endif()

@@ -1,0 +1,83 @@
+// Fig2Dut: the pins and registers of a Verilated polardot_fig2, for
+// run_stream().  VModel is the Verilated class (any ANGLE_W / COS_W build);
+// its registers are read from the model's root structure, where Verilator
+// keeps them under their RTL names (polardot_fig2__DOT__rg5_q).  Marking
+// them public_flat_rd instead would add VerilatedScope objects, whose
+// destructors deadlock in Verilator 5.006 when two models are alive.
+#pragma once
+
+#include <cstdint>
+
+#include "polardot/fig2_cycle_model.hpp"
+#include "polardot/sim/harness.hpp"
+
+namespace polardot::sim {
+
+// Sign-extend the low `bits` bits of a Verilated value.
+inline std::int32_t sign_extend(std::uint64_t value, int bits) {
+    const std::uint64_t m = std::uint64_t{1} << (bits - 1);
+    const std::uint64_t v = value & ((std::uint64_t{1} << bits) - 1);
+    return static_cast<std::int32_t>(static_cast<std::int64_t>(v ^ m) - static_cast<std::int64_t>(m));
+}
+
+template <class VModel>
+class Fig2Dut {
+public:
+    Fig2Dut(const Widths& widths, bool tracing_allowed)
+        : widths_(widths), harness_(tracing_allowed) {
+        auto& t = harness_.top();
+        t.rst_ni = 0;
+        t.in_valid_i = 0;
+        t.out_ready_i = 0;
+        harness_.eval();
+        t.rst_ni = 1;
+        harness_.eval();
+    }
+
+    Harness<VModel>& harness() { return harness_; }
+
+    void set_inputs(const BlockInputs& in) {
+        auto& t = harness_.top();
+        t.rst_ni = in.rst_n;
+        t.in_valid_i = in.in_valid;
+        t.alpha_n_i = in.vector.alpha_n;
+        t.beta_n_i = in.vector.beta_n;
+        t.alpha_l_i = in.vector.alpha_l;
+        t.beta_l_i = in.vector.beta_l;
+        t.out_ready_i = in.out_ready;
+    }
+    void eval() { harness_.eval(); }
+    void tick() { harness_.tick(); }
+    std::uint64_t clocks() const { return harness_.clocks(); }
+
+    bool in_ready() const { return harness_.top().in_ready_o != 0; }
+    bool out_valid() const { return harness_.top().out_valid_o != 0; }
+    std::int32_t dot() const { return sign_extend(harness_.top().dot_o, widths_.cos_w + 2); }
+
+    Fig2Registers registers() const {
+        const auto* r = harness_.top().rootp;
+        const int cos_bits = widths_.cos_w + 1;
+        Fig2Registers g;
+        g.rg1 = r->polardot_fig2__DOT__rg1_q;
+        g.rg2 = r->polardot_fig2__DOT__rg2_q;
+        g.rg3 = r->polardot_fig2__DOT__rg3_q;
+        g.rg4 = r->polardot_fig2__DOT__rg4_q;
+        g.busy = r->polardot_fig2__DOT__busy_q != 0;
+        g.phase = r->polardot_fig2__DOT__phase_q;
+        g.rd_valid = r->polardot_fig2__DOT__rd_valid_q != 0;
+        g.rd_sel = r->polardot_fig2__DOT__rd_sel_q;
+        g.rg5 = sign_extend(r->polardot_fig2__DOT__rg5_q, cos_bits);
+        g.rg6 = sign_extend(r->polardot_fig2__DOT__rg6_q, cos_bits);
+        g.rg7 = sign_extend(r->polardot_fig2__DOT__rg7_q, cos_bits);
+        g.rg567_valid = r->polardot_fig2__DOT__rg567_valid_q != 0;
+        g.out_valid = r->polardot_fig2__DOT__out_valid_q != 0;
+        g.dot = sign_extend(r->polardot_fig2__DOT__dot_q, widths_.cos_w + 2);
+        return g;
+    }
+
+private:
+    Widths widths_;
+    Harness<VModel> harness_;
+};
+
+}  // namespace polardot::sim

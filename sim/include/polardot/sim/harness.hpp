@@ -1,0 +1,104 @@
+// Harness: one template for any Verilated model with clk_i.
+//
+// The VerilatedContext and the model live in unique_ptrs; tick() settles the
+// inputs with the clock low, then raises and lowers it (ZipCPU's TESTB
+// pattern).  Tracing is opt-in: the context is told about tracing only when
+// the harness is built with tracing allowed, and a clock outside the trace
+// window costs one branch.
+#pragma once
+
+#include <verilated.h>
+#include <verilated_vcd_c.h>
+
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+namespace polardot::sim {
+
+struct TraceWindow {
+    std::uint64_t from_clock = 0;
+    std::uint64_t to_clock = std::numeric_limits<std::uint64_t>::max();  // exclusive
+};
+
+template <class VModel>
+class Harness {
+public:
+    // tracing_allowed: whether open_vcd() may be called later.
+    explicit Harness(bool tracing_allowed = false)
+        : context_(std::make_unique<VerilatedContext>()), tracing_allowed_(tracing_allowed) {
+        context_->traceEverOn(tracing_allowed);
+        context_->timeunit(-9);       // ns
+        context_->timeprecision(-9);  // ns
+        model_ = std::make_unique<VModel>(context_.get(), "TOP");
+        model_->clk_i = 0;
+        model_->eval();
+    }
+
+    Harness(const Harness&) = delete;
+    Harness& operator=(const Harness&) = delete;
+
+    ~Harness() {
+        close_trace();
+        model_->final();
+    }
+
+    VModel& top() { return *model_; }
+    const VModel& top() const { return *model_; }
+    std::uint64_t clocks() const { return clocks_; }
+
+    // Dump every signal to a VCD file for the clocks in [window.from, window.to).
+    void open_vcd(const std::string& path, TraceWindow window = {}) {
+        if (!tracing_allowed_) throw std::logic_error("Harness built without tracing");
+        trace_ = std::make_unique<VerilatedVcdC>();
+        model_->trace(trace_.get(), 99);
+        trace_->open(path.c_str());
+        if (!trace_->isOpen()) throw std::runtime_error("cannot open VCD file " + path);
+        window_ = window;
+    }
+
+    void close_trace() {
+        if (trace_) {
+            trace_->close();
+            trace_.reset();
+        }
+    }
+
+    // Settle combinational logic after the inputs changed (clock unchanged).
+    void eval() { model_->eval(); }
+
+    // One clock period of 10 ns: the inputs set since the last tick settle
+    // with clk low at +1 ns, rising edge at +5 ns, falling edge at +10 ns.
+    void tick() {
+        context_->timeInc(1);
+        model_->eval();
+        dump();
+        context_->timeInc(4);
+        model_->clk_i = 1;
+        model_->eval();
+        dump();
+        context_->timeInc(5);
+        model_->clk_i = 0;
+        model_->eval();
+        dump();
+        ++clocks_;
+    }
+
+private:
+    void dump() {
+        if (trace_ && clocks_ >= window_.from_clock && clocks_ < window_.to_clock) {
+            trace_->dump(context_->time());
+        }
+    }
+
+    std::unique_ptr<VerilatedContext> context_;
+    std::unique_ptr<VModel> model_;
+    std::unique_ptr<VerilatedVcdC> trace_;
+    TraceWindow window_{};
+    bool tracing_allowed_;
+    std::uint64_t clocks_ = 0;
+};
+
+}  // namespace polardot::sim

@@ -1,0 +1,282 @@
+// The Verilated Fig. 2 block against the golden model (every result) and the
+// cycle model (every register, every clock), for three parameter sets.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <memory>
+
+#include "polardot/fig2_cycle_model.hpp"
+#include "polardot/golden.hpp"
+#include "polardot/sim/fig2_dut.hpp"
+#include "polardot/sim/fig2_models.hpp"
+#include "polardot/sim/stimulus.hpp"
+#include "polardot/sim/stream.hpp"
+#include "tb_common.hpp"
+
+using namespace polardot;
+using namespace polardot::sim;
+
+namespace {
+
+struct Set12 {
+    using Model = Fig2Model_a12_c12;
+    static constexpr Widths widths{12, 12};
+};
+struct Set8 {
+    using Model = Fig2Model_a8_c8;
+    static constexpr Widths widths{8, 8};
+};
+struct Set10x14 {
+    using Model = Fig2Model_a10_c14;
+    static constexpr Widths widths{10, 14};
+};
+
+// One block, its golden model and cycle model, fresh from reset.
+template <class Set>
+struct Bench {
+    GoldenModel golden{Set::widths};
+    Fig2CycleModel model{golden};
+    Fig2Dut<typename Set::Model> dut{Set::widths, false};
+
+    StreamReport run(VectorSource source, StreamOptions opt) {
+        return run_stream(dut, &model, golden, std::move(source), opt);
+    }
+};
+
+std::string failures_of(const StreamReport& r) {
+    std::string s;
+    for (const auto& f : r.failures) s += f + "\n";
+    return s;
+}
+
+void require_clean(const StreamReport& r) {
+    INFO(failures_of(r));
+    REQUIRE(r.mismatches == 0);
+    REQUIRE(r.cycle_mismatches == 0);
+    REQUIRE(r.protocol_errors == 0);
+    REQUIRE(r.spurious == 0);
+    REQUIRE(r.lost == 0);
+    REQUIRE(r.results == r.vectors - r.dropped_by_reset);
+}
+
+StreamOptions options(std::uint64_t seed, const std::string& what) {
+    StreamOptions o;
+    o.seed = seed;
+    o.context = what + ", seed " + std::to_string(seed) + " (replay: POLARDOT_SEED=" +
+                std::to_string(seed) + ")";
+    return o;
+}
+
+}  // namespace
+
+TEMPLATE_TEST_CASE("corner cases, bit-exact, registers every clock", "[corners]", Set12, Set8,
+                   Set10x14) {
+    Bench<TestType> b;
+    const auto corners = corner_vectors(TestType::widths);
+    const auto r = b.run(from_list(corners), options(1, "corners"));
+    require_clean(r);
+    REQUIRE(r.vectors == corners.size());
+    CHECK(r.error.worst_lsb <= 2.0 + std::ldexp(1.0, -TestType::widths.cos_w));
+}
+
+TEMPLATE_TEST_CASE("corner cases under input gaps and bursty back-pressure", "[corners][stall]",
+                   Set12, Set8, Set10x14) {
+    Bench<TestType> b;
+    const auto corners = corner_vectors(TestType::widths);
+    auto opt = options(tb::test_seed(2), "corners, stalls");
+    opt.stall_in = 0.3;
+    opt.stall_out = 0.5;
+    opt.mean_burst = 4.0;
+    const auto r = b.run(from_list(corners), opt);
+    require_clean(r);
+    REQUIRE(r.vectors == corners.size());
+}
+
+TEST_CASE("10^6 random vectors at 12/12: bit-exact, 3 clocks per result, within 2 LSB",
+          "[random]") {
+    Bench<Set12> b;
+    const std::uint64_t seed = tb::test_seed(12);
+    const std::uint64_t n = 1000000;
+    const auto r = b.run(random_source(Set12::widths, n, seed), options(seed, "random 12/12"));
+    require_clean(r);
+    REQUIRE(r.results == n);
+    // Sustained: 3 clocks a result, plus the latency of the last one.
+    REQUIRE(r.clocks <= 3 * n + Fig2CycleModel::kLatency);
+    REQUIRE(r.clocks >= 3 * n);
+    INFO("worst " << r.error.worst_lsb << " LSB at " << format_vector(r.error.worst_vector)
+                  << ", rms " << r.error.rms_lsb());
+    REQUIRE(r.error.worst_lsb <= 2.0 + 1e-9);
+    REQUIRE(r.error.rms_lsb() < 0.5);
+}
+
+TEST_CASE("10^6 random vectors at the second parameter set 10/14", "[random]") {
+    Bench<Set10x14> b;
+    const std::uint64_t seed = tb::test_seed(1014);
+    const std::uint64_t n = 1000000;
+    const auto r = b.run(random_source(Set10x14::widths, n, seed), options(seed, "random 10/14"));
+    require_clean(r);
+    REQUIRE(r.results == n);
+    REQUIRE(r.error.worst_lsb <= 2.0 + std::ldexp(1.0, -14));
+}
+
+TEST_CASE("exhaustive at 8/8 over alpha_n, alpha_l, beta_n with beta_l = 0", "[exhaustive]") {
+    Bench<Set8> b;
+    StreamOptions opt = options(0, "exhaustive 8/8, beta_l = 0");
+    const auto r = b.run(exhaustive_source(Set8::widths, false, 0), opt);
+    require_clean(r);
+    REQUIRE(r.results == (1U << 24));
+    INFO("worst " << r.error.worst_lsb << " LSB at " << format_vector(r.error.worst_vector));
+    REQUIRE(r.error.worst_lsb <= 2.0 + 1e-9);
+}
+
+TEST_CASE("exhaustive at 8/8 over alpha_n, alpha_l, beta_n with random beta_l", "[exhaustive]") {
+    Bench<Set8> b;
+    const std::uint64_t seed = tb::test_seed(88);
+    StreamOptions opt = options(seed, "exhaustive 8/8, random beta_l");
+    opt.measure_error = false;
+    const auto r = b.run(exhaustive_source(Set8::widths, true, seed), opt);
+    require_clean(r);
+    REQUIRE(r.results == (1U << 24));
+}
+
+TEMPLATE_TEST_CASE("random vectors under input gaps and back-pressure: each vector one result, in order",
+                   "[stall]", Set12, Set8, Set10x14) {
+    const std::uint64_t seed = tb::test_seed(30);
+    const double burst = GENERATE(1.0, 8.0);
+    Bench<TestType> b;
+    auto opt = options(seed, "stalls, burst " + std::to_string(burst));
+    opt.stall_in = 0.35;
+    opt.stall_out = 0.4;
+    opt.mean_burst = burst;
+    const std::uint64_t n = 100000;
+    const auto r = b.run(random_source(TestType::widths, n, seed), opt);
+    require_clean(r);
+    REQUIRE(r.results == n);
+    // Ready really was low on at least 30% of clocks.
+    REQUIRE(static_cast<double>(r.out_stall_clocks) >= 0.3 * static_cast<double>(r.clocks));
+    REQUIRE(r.in_gap_clocks > 0);
+}
+
+TEST_CASE("a reset in the middle of a stream leaves no stale result", "[reset]") {
+    const std::uint64_t seed = tb::test_seed(7);
+    for (std::uint64_t at : {3ULL, 4ULL, 5ULL, 6ULL, 7ULL, 100ULL, 101ULL, 102ULL, 1000ULL}) {
+        for (double stall : {0.0, 0.5}) {
+            Bench<Set12> b;
+            auto opt = options(seed, "reset at clock " + std::to_string(at) + ", stall " +
+                                         std::to_string(stall));
+            opt.reset_at_clock = at;
+            opt.stall_out = stall;
+            opt.stall_in = stall / 2;
+            const auto r = b.run(random_source(Set12::widths, 2000, seed), opt);
+            CAPTURE(at, stall, r.dropped_by_reset);
+            require_clean(r);
+            REQUIRE(r.dropped_by_reset > 0);  // something was in flight and is gone
+            REQUIRE(r.vectors - r.dropped_by_reset == r.results);
+        }
+    }
+}
+
+TEST_CASE("latency is 5 clocks and the block takes a vector every 3 clocks", "[timing]") {
+    Bench<Set12> b;
+    auto& dut = b.dut;
+    BlockInputs in;
+    in.rst_n = true;
+    in.in_valid = true;
+    in.out_ready = true;
+    in.vector = {100, 200, 300, 400};
+    dut.set_inputs(in);
+    dut.eval();
+    REQUIRE(dut.in_ready());
+    dut.tick();  // accepted on this edge (E0)
+    in.in_valid = false;
+    dut.set_inputs(in);
+    int clocks = 0;
+    for (; clocks < 20; ++clocks) {
+        dut.eval();
+        if (dut.out_valid()) break;
+        dut.tick();
+    }
+    CHECK(clocks == Fig2CycleModel::kLatency);  // out_valid after E5
+    CHECK(dut.dot() == b.golden.dot(in.vector));
+
+    // Back to back: in_ready high once every 3 clocks.
+    Bench<Set12> c;
+    in.in_valid = true;
+    int accepted = 0;
+    std::vector<int> accept_clocks;
+    for (int k = 0; k < 30; ++k) {
+        c.dut.set_inputs(in);
+        c.dut.eval();
+        if (c.dut.in_ready()) {
+            ++accepted;
+            accept_clocks.push_back(k);
+        }
+        c.dut.tick();
+    }
+    REQUIRE(accept_clocks.size() >= 9);
+    for (std::size_t i = 1; i < accept_clocks.size(); ++i) {
+        REQUIRE(accept_clocks[i] - accept_clocks[i - 1] == Fig2CycleModel::kClocksPerResult);
+    }
+}
+
+// The checkers themselves: a block that corrupts, duplicates or drops
+// results must fail the run.
+namespace {
+template <class Inner>
+struct FaultyDut : Inner {
+    using Inner::Inner;
+    enum class Fault { none, flip_bit, drop_valid, change_while_stalled } fault = Fault::none;
+    std::uint64_t results_seen = 0;
+    bool out_valid() const {
+        if (fault == Fault::drop_valid && Inner::clocks() >= 40 && Inner::clocks() < 43) return false;
+        return Inner::out_valid();
+    }
+    std::int32_t dot() const {
+        const std::int32_t d = Inner::dot();
+        if (fault == Fault::flip_bit && Inner::clocks() >= 50 && Inner::clocks() < 60) return d ^ 4;
+        if (fault == Fault::change_while_stalled) return d + static_cast<std::int32_t>(Inner::clocks() & 1);
+        return d;
+    }
+};
+}  // namespace
+
+TEST_CASE("the scoreboard and protocol checks catch a faulty block", "[checker]") {
+    using Dut = FaultyDut<Fig2Dut<Set12::Model>>;
+    const GoldenModel golden(Set12::widths);
+    {
+        Dut dut(Set12::widths, false);
+        dut.fault = Dut::Fault::flip_bit;
+        const auto r = run_stream(dut, static_cast<NoCycleModel*>(nullptr), golden,
+                                  random_source(Set12::widths, 100, 1), StreamOptions{});
+        CHECK(r.mismatches > 0);
+        CHECK_FALSE(r.passed());
+    }
+    {
+        Dut dut(Set12::widths, false);
+        dut.fault = Dut::Fault::change_while_stalled;
+        StreamOptions o;
+        o.stall_out = 0.5;
+        const auto r = run_stream(dut, static_cast<NoCycleModel*>(nullptr), golden,
+                                  random_source(Set12::widths, 100, 1), o);
+        CHECK(r.protocol_errors > 0);
+        CHECK_FALSE(r.passed());
+    }
+    {
+        Dut dut(Set12::widths, false);
+        dut.fault = Dut::Fault::drop_valid;
+        const auto r = run_stream(dut, static_cast<NoCycleModel*>(nullptr), golden,
+                                  random_source(Set12::widths, 100, 1), StreamOptions{});
+        CHECK(r.lost + r.mismatches > 0);
+        CHECK_FALSE(r.passed());
+    }
+    {
+        // The cycle model notices a register that is not where it should be.
+        GoldenModel other(Widths{12, 12});
+        Fig2CycleModel model(other);
+        Fig2Dut<Set12::Model> dut(Set12::widths, false);
+        model.step(BlockInputs{true, true, {1, 2, 3, 4}, true});  // one clock ahead
+        const auto r = run_stream(dut, &model, golden, random_source(Set12::widths, 10, 1),
+                                  StreamOptions{});
+        CHECK(r.cycle_mismatches > 0);
+    }
+}
