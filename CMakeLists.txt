@@ -18,6 +18,8 @@ find_package(CLI11 REQUIRED)
 find_package(Catch2 REQUIRED)
 find_package(Threads REQUIRED)
 
+option(POLARDOT_TRACE "Build the Verilated models with VCD tracing (--trace)" ON)
+
 set(POLARDOT_RTL_DIR ${CMAKE_SOURCE_DIR}/rtl)
 set(POLARDOT_PROM_DIR ${CMAKE_SOURCE_DIR}/rtl/prom)
 set(POLARDOT_RTL_COMMON
@@ -38,12 +40,16 @@ add_library(polardot_golden STATIC
     golden/src/angles.cpp
     golden/src/prom_hex.cpp
     golden/src/output_file.cpp
-    golden/src/fig2_cycle_model.cpp)
+    golden/src/fig2_cycle_model.cpp
+    golden/src/accuracy.cpp)
 target_include_directories(polardot_golden PUBLIC golden/include)
-target_link_libraries(polardot_golden PRIVATE polardot_warnings)
+target_link_libraries(polardot_golden PUBLIC Threads::Threads PRIVATE polardot_warnings)
 
 add_executable(polardot-prom golden/tools/polardot_prom.cpp)
 target_link_libraries(polardot-prom PRIVATE polardot_golden CLI11::CLI11 polardot_warnings)
+
+add_executable(polardot-accuracy golden/tools/polardot_accuracy.cpp)
+target_link_libraries(polardot-accuracy PRIVATE polardot_golden CLI11::CLI11 polardot_warnings)
 
 # ---------------------------------------------------------------- Verilated models
 # One static library holds every Verilated build; each parameter set is its
@@ -51,6 +57,9 @@ target_link_libraries(polardot-prom PRIVATE polardot_golden CLI11::CLI11 polardo
 # path.
 add_library(polardot_vmodels STATIC)
 set(POLARDOT_WIDTH_SETS "12:12" "8:8" "10:14")
+if(POLARDOT_TRACE)
+  set(POLARDOT_TRACE_ARG TRACE)
+endif()
 foreach(widths IN LISTS POLARDOT_WIDTH_SETS)
   string(REPLACE ":" ";" pair ${widths})
   list(GET pair 0 angle_w)
@@ -60,12 +69,13 @@ foreach(widths IN LISTS POLARDOT_WIDTH_SETS)
     SOURCES ${POLARDOT_RTL_COMMON} ${POLARDOT_RTL_DIR}/polardot_fig2.v
     TOP_MODULE polardot_fig2
     PREFIX Vpolardot_fig2_${tag}
-    TRACE
+    ${POLARDOT_TRACE_ARG}
     VERILATOR_ARGS -O3 --x-assign fast --x-initial unique
                    -GANGLE_W=${angle_w} -GCOS_W=${cos_w}
                    "-GPROM_FILE=\"${POLARDOT_PROM_DIR}/polardot_cos_${tag}.hex\"")
 endforeach()
 target_compile_features(polardot_vmodels PUBLIC cxx_std_17)
+target_compile_definitions(polardot_vmodels PUBLIC POLARDOT_TRACE=$<BOOL:${POLARDOT_TRACE}>)
 # Verilator's own headers are not ours to warn about.
 target_include_directories(polardot_vmodels SYSTEM PUBLIC
     ${VERILATOR_ROOT}/include ${VERILATOR_ROOT}/include/vltstd)

@@ -76,8 +76,7 @@ void add_options(CLI::App& app, Options& o) {
                    "probability that the driver holds input valid low on a clock")
         ->check(probability)
         ->capture_default_str();
-    app.add_option("--stall-out", o.stall_out,
-                   "probability that output ready is low on a clock")
+    app.add_option("--stall-out", o.stall_out, "probability that output ready is low on a clock")
         ->check(probability)
         ->capture_default_str();
     app.add_option("--burst", o.burst, "mean length of a stall run, in clocks (1: independent)")
@@ -96,7 +95,8 @@ std::vector<polardot::AngleVector> gather_vectors(const Options& o) {
             std::ifstream in(o.input);
             if (!in) throw polardot::sim::InputError(o.input, 0, 0, "cannot open for reading");
             in.peek();  // a directory opens but fails on the first read
-            if (in.bad()) throw polardot::sim::InputError(o.input, 0, 0, "cannot read (is it a directory?)");
+            if (in.bad())
+                throw polardot::sim::InputError(o.input, 0, 0, "cannot read (is it a directory?)");
             vectors = polardot::sim::read_vectors(in, o.input, kWidths, unit);
         }
     }
@@ -104,7 +104,8 @@ std::vector<polardot::AngleVector> gather_vectors(const Options& o) {
         for (const auto& v : polardot::sim::corner_vectors(kWidths)) vectors.push_back(v);
     }
     if (o.random) {
-        for (const auto& v : polardot::sim::random_vectors(kWidths, o.random, o.seed)) vectors.push_back(v);
+        for (const auto& v : polardot::sim::random_vectors(kWidths, o.random, o.seed))
+            vectors.push_back(v);
     }
     return vectors;
 }
@@ -180,8 +181,8 @@ int main(int argc, char** argv) {
             polardot::sim::write_result_line(out, v, dot, kWidths.cos_w);
         };
     }
-    const auto report = polardot::sim::run_stream(dut, &cycle_model, golden,
-                                                  polardot::sim::from_list(vectors), so);
+    const auto report =
+        polardot::sim::run_stream(dut, &cycle_model, golden, polardot::sim::from_list(vectors), so);
     try {
         if (!o.vcd.empty()) {
             dut.harness().close_trace();

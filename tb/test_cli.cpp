@@ -13,8 +13,8 @@
 #include <string>
 
 #include "polardot/golden.hpp"
-#include "polardot/sim/stimulus.hpp"
 #include "polardot/sim/scoreboard.hpp"
+#include "polardot/sim/stimulus.hpp"
 #include "polardot/sim/vector_io.hpp"
 
 using namespace polardot;
@@ -72,8 +72,8 @@ Run run(const TempDir& t, const std::string& args, const std::string& stdin_text
     const std::string in = t.write(".stdin", stdin_text);
     const std::string out = t.path(".stdout");
     const std::string err = t.path(".stderr");
-    const std::string cmd = std::string("'") + exe + "' " + args + " <'" + in + "' >'" + out +
-                            "' 2>'" + err + "'";
+    const std::string cmd =
+        std::string("'") + exe + "' " + args + " <'" + in + "' >'" + out + "' 2>'" + err + "'";
     const int raw = std::system(cmd.c_str());
     Run r{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, read_file(out), read_file(err)};
     std::remove(in.c_str());
@@ -88,9 +88,9 @@ TEST_CASE("polardot-sim: --help names every option") {
     TempDir t;
     const Run r = run(t, "--help");
     CHECK(r.status == 0);
-    for (const char* opt : {"--input", "--units", "--random", "--seed", "--output", "--vcd",
-                            "--stall-in", "--stall-out", "--corners", "--trace-from",
-                            "--trace-to"}) {
+    for (const char* opt :
+         {"--input", "--units", "--random", "--seed", "--output", "--vcd", "--stall-in",
+          "--stall-out", "--corners", "--trace-from", "--trace-to"}) {
         CAPTURE(opt);
         CHECK(r.out.find(opt) != std::string::npos);
     }
@@ -167,9 +167,11 @@ TEST_CASE("polardot-sim: bad input names line and field, exits 2, runs nothing, 
     };
     const Case cases[] = {
         {"1,2,3,4\n5,6,7\n", "code", "in.csv:2: expected 4 fields"},
-        {"1,2,3,4,\n", "code", "in.csv:1: expected 4 fields (alpha_n,beta_n,alpha_l,beta_l), found 5"},
+        {"1,2,3,4,\n", "code",
+         "in.csv:1: expected 4 fields (alpha_n,beta_n,alpha_l,beta_l), found 5"},
         {"1,2,x,4\n", "code", "in.csv:1: field 3 (alpha_l): 'x' is not a decimal integer code"},
-        {"1,2,3,4096\n", "code", "in.csv:1: field 4 (beta_l): code '4096' is out of range [0, 4095]"},
+        {"1,2,3,4096\n", "code",
+         "in.csv:1: field 4 (beta_l): code '4096' is out of range [0, 4095]"},
         {"nan,0,0,0\n", "deg", "in.csv:1: field 1 (alpha_n): 'nan' is not a decimal number"},
         {"0,inf,0,0\n", "rad", "in.csv:1: field 2 (beta_n): 'inf' is not a decimal number"},
         {"", "code", "in.csv: no vectors to simulate"},
@@ -177,7 +179,8 @@ TEST_CASE("polardot-sim: bad input names line and field, exits 2, runs nothing, 
     for (const Case& c : cases) {
         CAPTURE(c.input);
         const std::string input = t.write("in.csv", c.input);
-        const Run r = run(t, std::string("--units ") + c.units + " '" + input + "' -o '" + out + "'");
+        const Run r =
+            run(t, std::string("--units ") + c.units + " '" + input + "' -o '" + out + "'");
         CHECK(r.status == 2);
         CHECK(r.err.find(c.message) != std::string::npos);
         CHECK(r.err.find("PASS") == std::string::npos);  // no simulation ran
@@ -214,8 +217,11 @@ TEST_CASE("polardot-prom: writes the committed table and checks it") {
     const std::string hex = t.path("cos.hex");
     Run r = run(t, "--angle-w 12 --cos-w 12 -o '" + hex + "'", "", POLARDOT_PROM_EXE);
     REQUIRE(r.status == 0);
-    CHECK(read_file(hex) == read_file(std::string(POLARDOT_PROM_DIR) + "/polardot_cos_a12_c12.hex"));
-    r = run(t, "--check '" + std::string(POLARDOT_PROM_DIR) + "/polardot_cos_a8_c8.hex' --angle-w 8 --cos-w 8",
+    CHECK(read_file(hex) ==
+          read_file(std::string(POLARDOT_PROM_DIR) + "/polardot_cos_a12_c12.hex"));
+    r = run(t,
+            "--check '" + std::string(POLARDOT_PROM_DIR) +
+                "/polardot_cos_a8_c8.hex' --angle-w 8 --cos-w 8",
             "", POLARDOT_PROM_EXE);
     CHECK(r.status == 0);
     r = run(t, "--check '" + hex + "' --angle-w 12 --cos-w 11", "", POLARDOT_PROM_EXE);

@@ -62,8 +62,8 @@ void require_clean(const StreamReport& r) {
 StreamOptions options(std::uint64_t seed, const std::string& what) {
     StreamOptions o;
     o.seed = seed;
-    o.context = what + ", seed " + std::to_string(seed) + " (replay: POLARDOT_SEED=" +
-                std::to_string(seed) + ")";
+    o.context = what + ", seed " + std::to_string(seed) +
+                " (replay: POLARDOT_SEED=" + std::to_string(seed) + ")";
     return o;
 }
 
@@ -139,8 +139,9 @@ TEST_CASE("exhaustive at 8/8 over alpha_n, alpha_l, beta_n with random beta_l", 
     REQUIRE(r.results == (1U << 24));
 }
 
-TEMPLATE_TEST_CASE("random vectors under input gaps and back-pressure: each vector one result, in order",
-                   "[stall]", Set12, Set8, Set10x14) {
+TEMPLATE_TEST_CASE(
+    "random vectors under input gaps and back-pressure: each vector one result, in order",
+    "[stall]", Set12, Set8, Set10x14) {
     const std::uint64_t seed = tb::test_seed(30);
     const double burst = GENERATE(1.0, 8.0);
     Bench<TestType> b;
@@ -162,8 +163,8 @@ TEST_CASE("a reset in the middle of a stream leaves no stale result", "[reset]")
     for (std::uint64_t at : {3ULL, 4ULL, 5ULL, 6ULL, 7ULL, 100ULL, 101ULL, 102ULL, 1000ULL}) {
         for (double stall : {0.0, 0.5}) {
             Bench<Set12> b;
-            auto opt = options(seed, "reset at clock " + std::to_string(at) + ", stall " +
-                                         std::to_string(stall));
+            auto opt = options(
+                seed, "reset at clock " + std::to_string(at) + ", stall " + std::to_string(stall));
             opt.reset_at_clock = at;
             opt.stall_out = stall;
             opt.stall_in = stall / 2;
@@ -228,13 +229,15 @@ struct FaultyDut : Inner {
     enum class Fault { none, flip_bit, drop_valid, change_while_stalled } fault = Fault::none;
     std::uint64_t results_seen = 0;
     bool out_valid() const {
-        if (fault == Fault::drop_valid && Inner::clocks() >= 40 && Inner::clocks() < 43) return false;
+        if (fault == Fault::drop_valid && Inner::clocks() >= 40 && Inner::clocks() < 43)
+            return false;
         return Inner::out_valid();
     }
     std::int32_t dot() const {
         const std::int32_t d = Inner::dot();
         if (fault == Fault::flip_bit && Inner::clocks() >= 50 && Inner::clocks() < 60) return d ^ 4;
-        if (fault == Fault::change_while_stalled) return d + static_cast<std::int32_t>(Inner::clocks() & 1);
+        if (fault == Fault::change_while_stalled)
+            return d + static_cast<std::int32_t>(Inner::clocks() & 1);
         return d;
     }
 };
@@ -275,8 +278,8 @@ TEST_CASE("the scoreboard and protocol checks catch a faulty block", "[checker]"
         Fig2CycleModel model(other);
         Fig2Dut<Set12::Model> dut(Set12::widths, false);
         model.step(BlockInputs{true, true, {1, 2, 3, 4}, true});  // one clock ahead
-        const auto r = run_stream(dut, &model, golden, random_source(Set12::widths, 10, 1),
-                                  StreamOptions{});
+        const auto r =
+            run_stream(dut, &model, golden, random_source(Set12::widths, 10, 1), StreamOptions{});
         CHECK(r.cycle_mismatches > 0);
     }
 }

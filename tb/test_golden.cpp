@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "polardot/accuracy.hpp"
 #include "polardot/angles.hpp"
 #include "polardot/cos_table.hpp"
 #include "polardot/fig2_cycle_model.hpp"
@@ -43,11 +44,11 @@ TEST_CASE("table words are round(2^COS_W cos) with cos 0 saturated") {
 TEST_CASE("table: known words at 12/12") {
     const CosTable t(Widths{12, 12});
     CHECK(t.words().size() == 1024);
-    CHECK(t.words()[0] == 4095);       // cos 0 = 4096 saturates
-    CHECK(t.words()[512] == 2896);     // cos 45 deg = 2896.309
-    CHECK(t.words()[1023] == 6);       // cos(90 deg - 1 step) = 6.283
-    CHECK(t.words()[341] == 3548);     // cos 29.97 deg = 3548.287
-    CHECK(t.words()[683] == 2046);     // cos 60.03 deg = 2046.186
+    CHECK(t.words()[0] == 4095);    // cos 0 = 4096 saturates
+    CHECK(t.words()[512] == 2896);  // cos 45 deg = 2896.309
+    CHECK(t.words()[1023] == 6);    // cos(90 deg - 1 step) = 6.283
+    CHECK(t.words()[341] == 3548);  // cos 29.97 deg = 3548.287
+    CHECK(t.words()[683] == 2046);  // cos 60.03 deg = 2046.186
 }
 
 TEST_CASE("fold: cos of every code against std::cos, within the table error") {
@@ -91,12 +92,12 @@ TEST_CASE("fold: address, zero and sign per quadrant") {
     const Widths w{12, 12};
     CHECK(fold_angle(w, 0).address == 0);
     CHECK_FALSE(fold_angle(w, 0).negative);
-    CHECK(fold_angle(w, 1024).zero);         // 90 deg
+    CHECK(fold_angle(w, 1024).zero);  // 90 deg
     CHECK(fold_angle(w, 1025).address == 1023);
     CHECK(fold_angle(w, 1025).negative);
     CHECK(fold_angle(w, 2048).address == 0);  // 180 deg
     CHECK(fold_angle(w, 2048).negative);
-    CHECK(fold_angle(w, 3072).zero);          // 270 deg
+    CHECK(fold_angle(w, 3072).zero);  // 270 deg
     CHECK_FALSE(fold_angle(w, 4095).negative);
     CHECK(fold_angle(w, 4095).address == 1);
 }
@@ -110,7 +111,8 @@ TEST_CASE("combine: known values and round half up") {
     CHECK(combine_dot(12, 1, 0, 0) == 1);
     // G1 = -1, G2 = 0, C = 0: D = -4096, -1/2 LSB rounds up to 0.
     CHECK(combine_dot(12, -1, 0, 0) == 0);
-    // G1 = 0, G2 = 1, C = 0: D = 4096 - 8192 = -4096 -> 0; G2 = 2 -> D = -8192 -> -1 (floor of -1.0 + 0.5).
+    // G1 = 0, G2 = 1, C = 0: D = 4096 - 8192 = -4096 -> 0; G2 = 2 -> D = -8192 -> -1 (floor of -1.0
+    // + 0.5).
     CHECK(combine_dot(12, 0, 1, 0) == 0);
     CHECK(combine_dot(12, 0, 3, 0) == -1);
     // Opposite vectors at the equator: G1 = G2 = 4095, C = -4095 -> -4095.
@@ -142,7 +144,8 @@ TEST_CASE("golden: steps agree with dot() and with the formula, step by step") {
     }
 }
 
-TEST_CASE("reference formulas: (2) Kim, corrected (3), (5) and (7) equal (1); printed (3) does not") {
+TEST_CASE(
+    "reference formulas: (2) Kim, corrected (3), (5) and (7) equal (1); printed (3) does not") {
     const std::uint64_t seed = tb::test_seed(5);
     sim::RandomVectors gen(Widths{12, 12}, seed);
     for (int i = 0; i < 100000; ++i) {
@@ -232,11 +235,71 @@ TEST_CASE("accuracy: exhaustive at 8/8 within 2 LSB, and the bound is attained")
     CHECK(r.rms < 0.5);
 }
 
-TEST_CASE("accuracy: exhaustive at 6/9 within the derived bound") {
-    const Widths w{6, 9};
-    const BoundResult r = sweep_error(w);
-    INFO("worst " << r.worst << " LSB, rms " << r.rms);
-    CHECK(r.worst <= 2.0 + std::ldexp(1.0, -w.cos_w));
+TEST_CASE("accuracy: the library sweep agrees with the independent one at 8/8 and 6/9") {
+    for (const Widths& w : {Widths{8, 8}, Widths{6, 9}}) {
+        CAPTURE(w.angle_w, w.cos_w);
+        const BoundResult mine = sweep_error(w);
+        const AccuracyResult lib = sweep_exhaustive(w, 2);
+        CHECK(lib.vectors == (std::uint64_t{1} << (3 * w.angle_w)));
+        CHECK(lib.worst_lsb == Approx(mine.worst).margin(1e-9));
+        CHECK(lib.rms_lsb() == Approx(mine.rms).margin(1e-9));
+        CHECK(mine.worst <= 2.0 + 1e-9);
+    }
+}
+
+TEST_CASE("accuracy: the fast exact reference equals the Cartesian one") {
+    for (const Widths& w : kSets) {
+        const ExactTable t(w);
+        sim::RandomVectors gen(w, 3);
+        for (int i = 0; i < 100000; ++i) {
+            const AngleVector v = gen.next();
+            REQUIRE(t.dot(v) == Approx(exact_dot(w, v)).margin(1e-14));
+        }
+    }
+}
+
+TEST_CASE("accuracy: saturated codes are exactly the reads with more than 1/2 LSB error") {
+    for (const Widths& w : kSets) {
+        CAPTURE(w.angle_w, w.cos_w);
+        const CosTable t(w);
+        const auto sat = saturated_codes(w);
+        std::vector<bool> is_sat(w.angle_codes(), false);
+        for (auto a : sat) is_sat[a] = true;
+        for (std::uint32_t a = 0; a < w.angle_codes(); ++a) {
+            const double exact = std::ldexp(std::cos(2.0 * kPi * a / w.angle_codes()), w.cos_w);
+            CAPTURE(a);
+            REQUIRE((std::fabs(t.cos(a) - exact) > 0.5) == is_sat[a]);
+        }
+        REQUIRE(sat.size() >= 2);  // at least 0 and half a turn
+    }
+}
+
+TEST_CASE("accuracy: exhaustive at 10/12 within 2 LSB") {
+    const AccuracyResult r = sweep_exhaustive(Widths{10, 12}, 2);
+    INFO("worst " << r.worst_lsb << " LSB, rms " << r.rms_lsb());
+    CHECK(r.vectors == (std::uint64_t{1} << 30));
+    CHECK(r.worst_lsb <= 2.0 + 1e-9);
+    CHECK(r.rms_lsb() < 0.45);
+}
+
+// docs/accuracy.md: where neither G1 nor G2 reads a saturated word, the
+// analysis bounds the error below 2 LSB; this sweep covers every other input
+// at 12/12, so together they prove the 2 LSB bound at the default widths.
+TEST_CASE("accuracy: every input with a saturated G1 or G2 at 12/12 within 2 LSB") {
+    const AccuracyResult r = sweep_saturated(Widths{12, 12}, 2);
+    INFO("worst " << r.worst_lsb << " LSB at " << r.worst_at.alpha_n << "," << r.worst_at.beta_n
+                  << "," << r.worst_at.alpha_l << "," << r.worst_at.beta_l);
+    CHECK(r.vectors > 1000000000ULL);
+    CHECK(r.worst_lsb <= 2.0 + 1e-9);
+}
+
+TEST_CASE("accuracy: 10^6 random vectors at 12/12 within 2 LSB, rms near 0.41") {
+    const std::uint64_t seed = tb::test_seed(2026);
+    const AccuracyResult r = sweep_random(Widths{12, 12}, 1000000, seed);
+    INFO("seed " << seed << ", worst " << r.worst_lsb << ", rms " << r.rms_lsb());
+    CHECK(r.worst_lsb <= 2.0 + 1e-9);
+    CHECK(r.rms_lsb() > 0.38);
+    CHECK(r.rms_lsb() < 0.45);
 }
 
 TEST_CASE("accuracy: N = L on the equator costs exactly 2 LSB at any width") {

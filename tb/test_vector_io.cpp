@@ -43,8 +43,8 @@ TEST_CASE("csv: vectors, comments, blank lines, spaces, CRLF, BOM and a header")
 TEST_CASE("csv: degrees and radians") {
     const auto d = parse("90,180,-90,45\n", AngleUnit::degrees);
     CHECK(d[0] == AngleVector{1024, 2048, 3072, 512});
-    const auto r = parse("3.141592653589793,0,1.5707963267948966,-3.141592653589793\n",
-                         AngleUnit::radians);
+    const auto r =
+        parse("3.141592653589793,0,1.5707963267948966,-3.141592653589793\n", AngleUnit::radians);
     CHECK(r[0] == AngleVector{2048, 0, 1024, 2048});
     const auto e = parse("9e1,1.8E2,0.0,+45\n", AngleUnit::degrees);
     CHECK(e[0] == AngleVector{1024, 2048, 0, 512});

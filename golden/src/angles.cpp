@@ -9,8 +9,12 @@ std::optional<std::uint32_t> angle_to_code(const Widths& widths, double value, A
     const double codes = static_cast<double>(widths.angle_codes());
     double scaled = value;
     switch (unit) {
-        case AngleUnit::code: scaled = value; break;
-        case AngleUnit::degrees: scaled = value / 360.0 * codes; break;
+        case AngleUnit::code:
+            scaled = value;
+            break;
+        case AngleUnit::degrees:
+            scaled = value / 360.0 * codes;
+            break;
         case AngleUnit::radians:
             scaled = value / (2.0 * 3.141592653589793238462643383279502884) * codes;
             break;

@@ -41,7 +41,9 @@ OutputFile::~OutputFile() {
     }
 }
 
-std::ostream& OutputFile::stream() { return is_stdout() ? std::cout : file_; }
+std::ostream& OutputFile::stream() {
+    return is_stdout() ? std::cout : file_;
+}
 
 void OutputFile::commit() {
     if (is_stdout()) {

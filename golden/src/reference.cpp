@@ -37,9 +37,8 @@ double kim(const PolarPair& a) {
 }
 
 double ikedo_printed(const PolarPair& a) {
-    return std::cos(a.alpha_n) *
-           (std::cos(a.alpha_l) * (std::cos(a.beta_l - a.beta_n) - 1.0) +
-            std::cos(a.alpha_l - a.alpha_n));
+    return std::cos(a.alpha_n) * (std::cos(a.alpha_l) * (std::cos(a.beta_l - a.beta_n) - 1.0) +
+                                  std::cos(a.alpha_l - a.alpha_n));
 }
 
 double ikedo_corrected(const PolarPair& a) {
@@ -68,6 +67,14 @@ double exact_dot(const Widths& widths, const AngleVector& v) {
 double error_lsb(const Widths& widths, const AngleVector& v, std::int32_t dot_code) {
     const double value = std::ldexp(static_cast<double>(dot_code), -widths.cos_w);
     return std::ldexp(std::fabs(value - exact_dot(widths, v)), widths.cos_w);
+}
+
+ExactTable::ExactTable(const Widths& widths)
+    : mask_(widths.angle_mask()), lsb_per_unit_(std::ldexp(1.0, widths.cos_w)) {
+    cos_.resize(widths.angle_codes());
+    for (std::uint32_t a = 0; a < widths.angle_codes(); ++a) {
+        cos_[a] = std::cos(code_to_radians(widths, a));
+    }
 }
 
 }  // namespace polardot

@@ -58,9 +58,9 @@ int main(int argc, char** argv) {
             std::ostringstream have;
             have << in.rdbuf();
             if (have.str() != text) {
-                std::cerr << "polardot-prom: " << check << " differs from a fresh table for ANGLE_W="
-                          << widths.angle_w << " COS_W=" << widths.cos_w
-                          << "; run 'make prom' to regenerate it\n";
+                std::cerr << "polardot-prom: " << check
+                          << " differs from a fresh table for ANGLE_W=" << widths.angle_w
+                          << " COS_W=" << widths.cos_w << "; run 'make prom' to regenerate it\n";
                 return 1;
             }
             std::cerr << "polardot-prom: " << check << " matches\n";

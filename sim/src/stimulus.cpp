@@ -35,9 +35,9 @@ std::vector<AngleVector> corner_vectors(const Widths& widths) {
     const std::uint32_t offsets[] = {0, 1, q - 1, q, half, m};
     for (std::uint32_t b : boundaries) {
         for (std::uint32_t x : offsets) {
-            add(x, 0, b - x, 0);           // SUM1 = aN + aL = b
-            add(b + x, q / 2, x, q / 3);   // SUM2 = aN - aL = b
-            add(q / 3, x, q / 5, x - b);   // SUM3 = bN - bL = b
+            add(x, 0, b - x, 0);          // SUM1 = aN + aL = b
+            add(b + x, q / 2, x, q / 3);  // SUM2 = aN - aL = b
+            add(q / 3, x, q / 5, x - b);  // SUM3 = bN - bL = b
         }
     }
     // Code 0 and the largest code, alone and mixed.
@@ -49,18 +49,19 @@ std::vector<AngleVector> corner_vectors(const Widths& widths) {
     const std::uint32_t betas[] = {0, 1, q / 2, q, half - 1, half, 3 * q, m};
     for (std::uint32_t a : alphas) {
         for (std::uint32_t b : betas) {
-            add(a, b, a, b);                  // N = L: N.L = 1
-            add(a, b, n - a, b + half);       // L = -N: N.L = -1
-            add(0, b, q, b + a);              // L at the pole, N on the equator: 0
-            add(0, b, 0, b + q);              // both on the equator, 90 degrees apart: 0
-            add(0, b, 0, b + 3 * q);          // ... and -90 degrees
-            add(a, b, a + q, b);              // elevations 90 degrees apart, same azimuth: 0
+            add(a, b, a, b);             // N = L: N.L = 1
+            add(a, b, n - a, b + half);  // L = -N: N.L = -1
+            add(0, b, q, b + a);         // L at the pole, N on the equator: 0
+            add(0, b, 0, b + q);         // both on the equator, 90 degrees apart: 0
+            add(0, b, 0, b + 3 * q);     // ... and -90 degrees
+            add(a, b, a + q, b);         // elevations 90 degrees apart, same azimuth: 0
         }
     }
     return out;
 }
 
-std::vector<AngleVector> random_vectors(const Widths& widths, std::uint64_t count, std::uint64_t seed) {
+std::vector<AngleVector> random_vectors(const Widths& widths, std::uint64_t count,
+                                        std::uint64_t seed) {
     RandomVectors gen(widths, seed);
     std::vector<AngleVector> out;
     out.reserve(count);

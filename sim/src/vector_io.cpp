@@ -29,11 +29,11 @@ std::string quoted(const std::string& s) {
 
 InputError::InputError(const std::string& source, std::uint64_t line, int field,
                        const std::string& what)
-    : std::runtime_error(source + ":" + std::to_string(line) + ": " +
-                         (field > 0 ? "field " + std::to_string(field) + " (" +
-                                          kFieldNames[field - 1] + "): "
-                                    : std::string{}) +
-                         what),
+    : std::runtime_error(
+          source + ":" + std::to_string(line) + ": " +
+          (field > 0 ? "field " + std::to_string(field) + " (" + kFieldNames[field - 1] + "): "
+                     : std::string{}) +
+          what),
       line_(line),
       field_(field) {}
 
@@ -63,8 +63,9 @@ std::uint32_t parse_angle_field(const std::string& text, const Widths& widths, A
             const char ch = text[i];
             if (ch < '0' || ch > '9') {
                 error = quoted(text) + " is not a decimal integer code";
-                if (text[0] == '-') error = quoted(text) + " is negative; codes are in [0, " +
-                                            std::to_string(widths.angle_mask()) + "]";
+                if (text[0] == '-')
+                    error = quoted(text) + " is negative; codes are in [0, " +
+                            std::to_string(widths.angle_mask()) + "]";
                 return 0;
             }
             if (value > (std::uint64_t{1} << 40)) too_big = true;
@@ -155,8 +156,9 @@ const char* const kResultHeader = "alpha_n,beta_n,alpha_l,beta_l,dot_code,dot";
 std::string format_fixed(std::int32_t code, int frac_bits) {
     // code / 2^frac_bits has at most frac_bits decimal places.
     const bool negative = code < 0;
-    const std::uint64_t mag = negative ? static_cast<std::uint64_t>(-static_cast<std::int64_t>(code))
-                                       : static_cast<std::uint64_t>(code);
+    const std::uint64_t mag = negative
+                                  ? static_cast<std::uint64_t>(-static_cast<std::int64_t>(code))
+                                  : static_cast<std::uint64_t>(code);
     const std::uint64_t whole = mag >> frac_bits;
     std::uint64_t frac = mag & ((std::uint64_t{1} << frac_bits) - 1);
     std::string s = (negative ? "-" : "") + std::to_string(whole);

@@ -12,11 +12,11 @@ namespace polardot {
 // The registers of rtl/polardot_fig2.v that the testbench compares.
 struct Fig2Registers {
     std::uint32_t rg1 = 0, rg2 = 0, rg3 = 0, rg4 = 0;  // aN, bN, aL, bL
-    bool busy = false;                                // RG1..RG4 still being read
-    std::uint32_t phase = 0;                          // MX1 select: 0 SUM1, 1 SUM2, 2 SUM3
-    bool rd_valid = false;                            // PROM1 output holds a read
-    std::uint32_t rd_sel = 0;                         // ... of this sum
-    std::int32_t rg5 = 0, rg6 = 0, rg7 = 0;           // G2, G1, C
+    bool busy = false;                                 // RG1..RG4 still being read
+    std::uint32_t phase = 0;                           // MX1 select: 0 SUM1, 1 SUM2, 2 SUM3
+    bool rd_valid = false;                             // PROM1 output holds a read
+    std::uint32_t rd_sel = 0;                          // ... of this sum
+    std::int32_t rg5 = 0, rg6 = 0, rg7 = 0;            // G2, G1, C
     bool rg567_valid = false;
     bool out_valid = false;
     std::int32_t dot = 0;

@@ -59,9 +59,9 @@ private:
 };
 
 inline std::int32_t combine_dot(int cos_w, std::int32_t g1, std::int32_t g2, std::int32_t c) {
-    const std::int64_t s = std::int64_t{g1} + g2;                        // SUM4
-    const std::int64_t i = std::int64_t{c} + (std::int64_t{1} << cos_w);  // SUM5
-    const std::int64_t p = s * i;                                        // MUL1
+    const std::int64_t s = std::int64_t{g1} + g2;                                    // SUM4
+    const std::int64_t i = std::int64_t{c} + (std::int64_t{1} << cos_w);             // SUM5
+    const std::int64_t p = s * i;                                                    // MUL1
     const std::int64_t d = p - std::int64_t{g2} * (std::int64_t{1} << (cos_w + 1));  // SUM6
     // Arithmetic shift after adding half an LSB: floor, i.e. round half up.
     return static_cast<std::int32_t>((d + (std::int64_t{1} << cos_w)) >> (cos_w + 1));

@@ -24,12 +24,14 @@ struct Widths {
     std::uint32_t angle_codes() const { return std::uint32_t{1} << angle_w; }
     std::uint32_t angle_mask() const { return angle_codes() - 1U; }
     std::uint32_t quarter() const { return std::uint32_t{1} << (angle_w - 2); }  // PROM depth
-    std::int64_t one() const { return std::int64_t{1} << cos_w; }                // 1.0 in x 2^-cos_w
+    std::int64_t one() const { return std::int64_t{1} << cos_w; }  // 1.0 in x 2^-cos_w
     // "a12_c12": the tag used in file names of per-width artefacts.
     std::string tag() const;
 };
 
 bool operator==(const Widths& a, const Widths& b);
-inline bool operator!=(const Widths& a, const Widths& b) { return !(a == b); }
+inline bool operator!=(const Widths& a, const Widths& b) {
+    return !(a == b);
+}
 
 }  // namespace polardot

@@ -17,7 +17,8 @@ namespace polardot::sim {
 inline std::int32_t sign_extend(std::uint64_t value, int bits) {
     const std::uint64_t m = std::uint64_t{1} << (bits - 1);
     const std::uint64_t v = value & ((std::uint64_t{1} << bits) - 1);
-    return static_cast<std::int32_t>(static_cast<std::int64_t>(v ^ m) - static_cast<std::int64_t>(m));
+    return static_cast<std::int32_t>(static_cast<std::int64_t>(v ^ m) -
+                                     static_cast<std::int64_t>(m));
 }
 
 template <class VModel>

@@ -8,7 +8,13 @@
 #pragma once
 
 #include <verilated.h>
+
+#ifndef POLARDOT_TRACE
+#define POLARDOT_TRACE 1
+#endif
+#if POLARDOT_TRACE
 #include <verilated_vcd_c.h>
+#endif
 
 #include <cstdint>
 #include <limits>
@@ -51,23 +57,33 @@ public:
 
     // Dump every signal to a VCD file for the clocks in [window.from, window.to).
     void open_vcd(const std::string& path, TraceWindow window = {}) {
-        if (!tracing_allowed_) throw std::logic_error("Harness built without tracing");
+        if (!tracing_allowed_) throw std::logic_error("Harness built without tracing allowed");
+#if POLARDOT_TRACE
         trace_ = std::make_unique<VerilatedVcdC>();
         model_->trace(trace_.get(), 99);
         trace_->open(path.c_str());
         if (!trace_->isOpen()) throw std::runtime_error("cannot open VCD file " + path);
         window_ = window;
+#else
+        (void)path;
+        (void)window;
+        throw std::runtime_error("built with POLARDOT_TRACE=OFF: no waveform tracing");
+#endif
     }
 
     void close_trace() {
+#if POLARDOT_TRACE
         if (trace_) {
             trace_->close();
             trace_.reset();
         }
+#endif
     }
 
     // Settle combinational logic after the inputs changed (clock unchanged).
-    void eval() { model_->eval(); }
+    void eval() {
+        model_->eval();
+    }
 
     // One clock period of 10 ns: the inputs set since the last tick settle
     // with clk low at +1 ns, rising edge at +5 ns, falling edge at +10 ns.
@@ -88,15 +104,19 @@ public:
 
 private:
     void dump() {
+#if POLARDOT_TRACE
         if (trace_ && clocks_ >= window_.from_clock && clocks_ < window_.to_clock) {
             trace_->dump(context_->time());
         }
+#endif
     }
 
     std::unique_ptr<VerilatedContext> context_;
     std::unique_ptr<VModel> model_;
+#if POLARDOT_TRACE
     std::unique_ptr<VerilatedVcdC> trace_;
     TraceWindow window_{};
+#endif
     bool tracing_allowed_;
     std::uint64_t clocks_ = 0;
 };

@@ -24,7 +24,8 @@ std::vector<AngleVector> corner_vectors(const Widths& widths);
 // alone (std::mt19937_64 is fully specified; no distribution object is used).
 class RandomVectors {
 public:
-    RandomVectors(const Widths& widths, std::uint64_t seed) : mask_(widths.angle_mask()), rng_(seed) {}
+    RandomVectors(const Widths& widths, std::uint64_t seed)
+        : mask_(widths.angle_mask()), rng_(seed) {}
     AngleVector next() {
         const std::uint64_t a = rng_();
         const std::uint64_t b = rng_();
@@ -37,7 +38,8 @@ private:
     std::mt19937_64 rng_;
 };
 
-std::vector<AngleVector> random_vectors(const Widths& widths, std::uint64_t count, std::uint64_t seed);
+std::vector<AngleVector> random_vectors(const Widths& widths, std::uint64_t count,
+                                        std::uint64_t seed);
 VectorSource random_source(const Widths& widths, std::uint64_t count, std::uint64_t seed);
 
 // Every (alpha_n, alpha_l, beta_n) with beta_l = 0 (beta_l_fixed) or beta_l

@@ -22,14 +22,14 @@
 namespace polardot::sim {
 
 struct StreamOptions {
-    double stall_in = 0.0;       // probability that the driver holds off a vector
-    double stall_out = 0.0;      // probability that out_ready is low
-    double mean_burst = 1.0;     // mean length of a stall run (1: independent clocks)
-    std::uint64_t seed = 1;      // seeds the stall patterns
+    double stall_in = 0.0;    // probability that the driver holds off a vector
+    double stall_out = 0.0;   // probability that out_ready is low
+    double mean_burst = 1.0;  // mean length of a stall run (1: independent clocks)
+    std::uint64_t seed = 1;   // seeds the stall patterns
     std::optional<std::uint64_t> reset_at_clock;  // pulse rst_n low during this clock
-    std::uint64_t idle_limit = 10000;  // clocks without progress before giving up
-    bool measure_error = true;         // error against double precision per result
-    std::string context;               // printed with each failure (seed, vector source)
+    std::uint64_t idle_limit = 10000;             // clocks without progress before giving up
+    bool measure_error = true;                    // error against double precision per result
+    std::string context;                          // printed with each failure (seed, vector source)
     // Called for each checked result, in output order.
     std::function<void(const AngleVector&, std::int32_t)> on_result;
 };
@@ -69,8 +69,8 @@ struct NoCycleModel {
 };
 
 template <class Dut, class CycleModel>
-StreamReport run_stream(Dut& dut, CycleModel* model, const GoldenModel& golden,
-                        VectorSource source, const StreamOptions& opt) {
+StreamReport run_stream(Dut& dut, CycleModel* model, const GoldenModel& golden, VectorSource source,
+                        const StreamOptions& opt) {
     Scoreboard board(golden, opt.context, opt.measure_error);
     StallPattern in_gaps(opt.stall_in, opt.mean_burst, opt.seed ^ 0x9e3779b97f4a7c15ULL);
     StallPattern out_stalls(opt.stall_out, opt.mean_burst, opt.seed ^ 0xc2b2ae3d27d4eb4fULL);
@@ -132,8 +132,8 @@ StreamReport run_stream(Dut& dut, CycleModel* model, const GoldenModel& golden,
         if (!resetting) {
             if (last_out_held && (!out_valid || dot != last_dot)) {
                 ++rep.protocol_errors;
-                fail("output changed while stalled (valid " + std::to_string(out_valid) +
-                     ", dot " + std::to_string(last_dot) + " -> " + std::to_string(dot) + ")");
+                fail("output changed while stalled (valid " + std::to_string(out_valid) + ", dot " +
+                     std::to_string(last_dot) + " -> " + std::to_string(dot) + ")");
             }
             if (in.in_valid && in_ready) {
                 board.expect(in.vector);

@@ -1,0 +1,64 @@
+# polardot: a thin front for CMake and CTest.  `make help` lists the targets.
+BUILD   ?= build
+JOBS    ?= $(shell nproc 2>/dev/null || echo 2)
+SIM     := $(BUILD)/polardot-sim
+PROM    := $(BUILD)/polardot-prom
+SEED    ?= 1
+RANDOM_VECTORS ?= 100000
+
+.PHONY: help deps configure build test sim wave prom lint synth clean
+
+help:
+	@echo "polardot make targets:"
+	@echo "  make sim     corner cases + $(RANDOM_VECTORS) seeded random vectors through the Fig. 2"
+	@echo "               block, checked bit for bit; summary; VCD of the first 100 clocks"
+	@echo "  make test    build and run every test (CTest: Catch2, lint, synthesis check)"
+	@echo "  make wave    short stream with stalls, traced to $(BUILD)/wave.vcd"
+	@echo "  make prom    regenerate the PROM1 tables in rtl/prom/ from the golden model"
+	@echo "  make lint    verilator --lint-only -Wall on all RTL"
+	@echo "  make synth   Yosys synth_ice40 on the Fig. 2 block; resources and checks"
+	@echo "  make clean   remove $(BUILD)/"
+	@echo "Variables: BUILD=$(BUILD) JOBS=$(JOBS) SEED=$(SEED)"
+	@echo "sim and test install missing Debian packages first (as root; else they print the command)."
+
+deps:
+	@bash scripts/setup-deps.sh
+
+$(BUILD)/CMakeCache.txt:
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
+
+configure: deps $(BUILD)/CMakeCache.txt
+
+build: configure
+	cmake --build $(BUILD) -j $(JOBS)
+
+test: build
+	cd $(BUILD) && ctest -j $(JOBS) --output-on-failure
+
+sim: build
+	$(SIM) --corners --random $(RANDOM_VECTORS) --seed $(SEED) \
+	  --vcd $(BUILD)/sim.vcd --trace-to 100
+	@echo "waveform of the first 100 clocks: $(BUILD)/sim.vcd  (gtkwave $(BUILD)/sim.vcd)"
+
+wave: build
+	$(SIM) --random 40 --seed 7 --stall-in 0.2 --stall-out 0.3 --burst 2 \
+	  --vcd $(BUILD)/wave.vcd
+	@echo "waveform: $(abspath $(BUILD))/wave.vcd"
+	@echo "open it:  gtkwave $(abspath $(BUILD))/wave.vcd"
+
+prom: configure
+	cmake --build $(BUILD) --target polardot-prom -j $(JOBS)
+	@for set in 12:12 8:8 10:14; do \
+	  a=$${set%%:*}; c=$${set##*:}; \
+	  f=rtl/prom/$$($(PROM) --angle-w $$a --cos-w $$c --name); \
+	  $(PROM) --angle-w $$a --cos-w $$c -o $$f && echo "wrote $$f"; \
+	done
+
+lint:
+	@bash scripts/lint.sh
+
+synth:
+	@bash synth/synth.sh --out $(BUILD)/synth
+
+clean:
+	rm -rf $(BUILD)

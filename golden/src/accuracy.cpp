@@ -1,0 +1,119 @@
+#include "polardot/accuracy.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <thread>
+#include <vector>
+
+#include "polardot/reference.hpp"
+
+namespace polardot {
+
+double AccuracyResult::rms_lsb() const {
+    return vectors ? std::sqrt(sum_sq_lsb / static_cast<double>(vectors)) : 0.0;
+}
+
+void AccuracyResult::merge(const AccuracyResult& o) {
+    if (o.worst_lsb > worst_lsb || vectors == 0) {
+        worst_lsb = o.worst_lsb;
+        worst_at = o.worst_at;
+    }
+    vectors += o.vectors;
+    sum_sq_lsb += o.sum_sq_lsb;
+}
+
+namespace {
+
+struct Accumulator {
+    const GoldenModel& golden;
+    const ExactTable& exact;
+    AccuracyResult r;
+    void add(const AngleVector& v) {
+        const double e = exact.error_lsb(v, golden.dot(v));
+        r.sum_sq_lsb += e * e;
+        ++r.vectors;
+        if (e > r.worst_lsb) {
+            r.worst_lsb = e;
+            r.worst_at = v;
+        }
+    }
+};
+
+// Runs body(alpha_n, accumulator) for alpha_n in [0, 2^angle_w), interleaved
+// over the threads, and merges the results.
+template <class Body>
+AccuracyResult over_alpha_n(const Widths& widths, unsigned threads, Body body) {
+    const GoldenModel golden(widths);
+    const ExactTable exact(widths);
+    threads = std::max(1U, threads);
+    std::vector<AccuracyResult> parts(threads);
+    std::vector<std::thread> pool;
+    for (unsigned t = 0; t < threads; ++t) {
+        pool.emplace_back([&, t] {
+            Accumulator acc{golden, exact, {}};
+            for (std::uint32_t an = t; an < widths.angle_codes(); an += threads) body(an, acc);
+            parts[t] = acc.r;
+        });
+    }
+    for (auto& th : pool) th.join();
+    AccuracyResult total;
+    for (const auto& p : parts) total.merge(p);
+    return total;
+}
+
+}  // namespace
+
+AccuracyResult sweep_exhaustive(const Widths& widths, unsigned threads) {
+    const std::uint32_t n = widths.angle_codes();
+    return over_alpha_n(widths, threads, [n](std::uint32_t an, Accumulator& acc) {
+        for (std::uint32_t al = 0; al < n; ++al) {
+            for (std::uint32_t bn = 0; bn < n; ++bn) acc.add({an, bn, al, 0});
+        }
+    });
+}
+
+AccuracyResult sweep_random(const Widths& widths, std::uint64_t count, std::uint64_t seed) {
+    const GoldenModel golden(widths);
+    const ExactTable exact(widths);
+    Accumulator acc{golden, exact, {}};
+    std::mt19937_64 rng(seed);
+    const std::uint32_t m = widths.angle_mask();
+    for (std::uint64_t i = 0; i < count; ++i) {
+        const std::uint64_t a = rng();
+        const std::uint64_t b = rng();
+        acc.add({static_cast<std::uint32_t>(a) & m, static_cast<std::uint32_t>(a >> 32) & m,
+                 static_cast<std::uint32_t>(b) & m, static_cast<std::uint32_t>(b >> 32) & m});
+    }
+    return acc.r;
+}
+
+std::vector<std::uint32_t> saturated_codes(const Widths& widths) {
+    std::vector<std::uint32_t> codes;
+    const double limit = std::ldexp(1.0, widths.cos_w) - 0.5;
+    for (std::uint32_t a = 0; a < widths.angle_codes(); ++a) {
+        const double c = std::ldexp(std::fabs(std::cos(code_to_radians(widths, a))), widths.cos_w);
+        if (c >= limit) codes.push_back(a);
+    }
+    return codes;
+}
+
+AccuracyResult sweep_saturated(const Widths& widths, unsigned threads) {
+    const std::vector<std::uint32_t> sat = saturated_codes(widths);
+    const std::uint32_t n = widths.angle_codes();
+    const std::uint32_t m = widths.angle_mask();
+    return over_alpha_n(widths, threads, [&sat, n, m](std::uint32_t an, Accumulator& acc) {
+        // alpha_l with alpha_n - alpha_l saturated (G1), then with
+        // alpha_n + alpha_l saturated (G2) unless already counted.
+        std::vector<std::uint32_t> alphas;
+        for (std::uint32_t s : sat) alphas.push_back((an - s) & m);
+        for (std::uint32_t s : sat) alphas.push_back((s - an) & m);
+        std::sort(alphas.begin(), alphas.end());
+        alphas.erase(std::unique(alphas.begin(), alphas.end()), alphas.end());
+        for (std::uint32_t al : alphas) {
+            for (std::uint32_t bn = 0; bn < n; ++bn) acc.add({an, bn, al, 0});
+        }
+    });
+}
+
+}  // namespace polardot

@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Install what polardot needs from Debian's packages: apt-get when root,
+# otherwise print the exact command and stop.
+set -euo pipefail
+packages=(g++ make cmake verilator catch2 libcli11-dev yosys)
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+cmd="apt-get install -y --no-install-recommends ${missing[*]}"
+if [ "$(id -u)" = 0 ]; then
+  echo "setup: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  $cmd
+else
+  echo "setup: missing Debian packages: ${missing[*]}" >&2
+  echo "setup: run as root:  sudo apt-get update && sudo $cmd" >&2
+  exit 1
+fi
