@@ -17,11 +17,12 @@
 //                                                      v
 //                                          dot_q -> dot_o (valid/ready)
 //
-// Timing (no stalls): a vector accepted on edge E0 loads RG1..RG4; PROM1
-// reads SUM1, SUM2, SUM3 on E1, E2, E3; RG5, RG6, RG7 load on E2, E3, E4;
-// the result loads on E5, so out_valid_o rises 5 clocks after the input
-// handshake.  The next vector is accepted on E3 while RG6/RG7 and the
-// arithmetic of the last one are still to come: one result every 3 clocks.
+// Timing (no stalls; clock k ends with edge Ek): a vector taken in clock 0
+// (in_valid_i and in_ready_o high) loads RG1..RG4 on E0; PROM1 reads SUM1,
+// SUM2, SUM3 on E1, E2, E3; RG5, RG6, RG7 load on E2, E3, E4; the result
+// loads on E5, so dot_o is valid from clock 6: a latency of 6 clocks.  The
+// next vector is taken in clock 3, while RG6, RG7 and the arithmetic of the
+// last one are still to come: one result every 3 clocks.
 //
 // Stalls: when the output register is full and not taken, the result in
 // RG5..RG7 cannot move on; the read stage (MX1, PROM1, RG1..RG4) then

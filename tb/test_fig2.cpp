@@ -177,7 +177,7 @@ TEST_CASE("a reset in the middle of a stream leaves no stale result", "[reset]")
     }
 }
 
-TEST_CASE("latency is 5 clocks and the block takes a vector every 3 clocks", "[timing]") {
+TEST_CASE("latency is 6 clocks and the block takes a vector every 3 clocks", "[timing]") {
     Bench<Set12> b;
     auto& dut = b.dut;
     BlockInputs in;
@@ -197,7 +197,8 @@ TEST_CASE("latency is 5 clocks and the block takes a vector every 3 clocks", "[t
         if (dut.out_valid()) break;
         dut.tick();
     }
-    CHECK(clocks == Fig2CycleModel::kLatency);  // out_valid after E5
+    // Taken in clock 0; the loop starts in clock 1.
+    CHECK(clocks + 1 == Fig2CycleModel::kLatency);
     CHECK(dut.dot() == b.golden.dot(in.vector));
 
     // Back to back: in_ready high once every 3 clocks.

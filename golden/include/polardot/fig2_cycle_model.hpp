@@ -33,7 +33,7 @@ struct BlockInputs {
 
 class Fig2CycleModel {
 public:
-    static constexpr int kLatency = 5;          // input handshake to out_valid, clocks
+    static constexpr int kLatency = 6;          // taken in clock 0, out_valid in clock 6
     static constexpr int kClocksPerResult = 3;  // sustained, no stalls
 
     explicit Fig2CycleModel(const GoldenModel& golden) : golden_(golden) {}
