@@ -92,12 +92,15 @@ TEMPLATE_TEST_CASE("corner cases under input gaps and bursty back-pressure", "[c
     REQUIRE(r.vectors == corners.size());
 }
 
-TEST_CASE("10^6 random vectors at 12/12: bit-exact, 3 clocks per result, within 2 LSB",
-          "[random]") {
-    Bench<Set12> b;
-    const std::uint64_t seed = tb::test_seed(12);
+// 12/12 is the paper's; 10/14 is the second parameter set, so the
+// parameters are real.
+TEMPLATE_TEST_CASE("10^6 random vectors: bit-exact, 3 clocks per result, within 2 LSB", "[random]",
+                   Set12, Set10x14) {
+    Bench<TestType> b;
+    const Widths w = TestType::widths;
+    const std::uint64_t seed = tb::test_seed(1000 * w.angle_w + w.cos_w);
     const std::uint64_t n = 1000000;
-    const auto r = b.run(random_source(Set12::widths, n, seed), options(seed, "random 12/12"));
+    const auto r = b.run(random_source(w, n, seed), options(seed, "random " + w.tag()));
     require_clean(r);
     REQUIRE(r.results == n);
     // Sustained: 3 clocks a result, plus the latency of the last one.
@@ -107,16 +110,6 @@ TEST_CASE("10^6 random vectors at 12/12: bit-exact, 3 clocks per result, within 
                   << ", rms " << r.error.rms_lsb());
     REQUIRE(r.error.worst_lsb <= 2.0 + 1e-9);
     REQUIRE(r.error.rms_lsb() < 0.5);
-}
-
-TEST_CASE("10^6 random vectors at the second parameter set 10/14", "[random]") {
-    Bench<Set10x14> b;
-    const std::uint64_t seed = tb::test_seed(1014);
-    const std::uint64_t n = 1000000;
-    const auto r = b.run(random_source(Set10x14::widths, n, seed), options(seed, "random 10/14"));
-    require_clean(r);
-    REQUIRE(r.results == n);
-    REQUIRE(r.error.worst_lsb <= 2.0 + std::ldexp(1.0, -14));
 }
 
 TEST_CASE("exhaustive at 8/8 over alpha_n, alpha_l, beta_n with beta_l = 0", "[exhaustive]") {
