@@ -57,23 +57,29 @@ target_link_libraries(polardot-accuracy PRIVATE polardot_golden CLI11::CLI11 pol
 # path.
 add_library(polardot_vmodels STATIC)
 set(POLARDOT_WIDTH_SETS "12:12" "8:8" "10:14")
-if(POLARDOT_TRACE)
-  set(POLARDOT_TRACE_ARG TRACE)
-endif()
+# polardot_verilate(TARGET TAG ANGLE_W COS_W TRACE_OPTION SC_OPTION): one
+# Verilated build of polardot_fig2 as class V<TAG>.
+function(polardot_verilate target tag angle_w cos_w trace_option)
+  if(NOT POLARDOT_TRACE)
+    set(trace_option "")
+  endif()
+  verilate(${target}
+    SOURCES ${POLARDOT_RTL_COMMON} ${POLARDOT_RTL_DIR}/polardot_fig2.v
+    TOP_MODULE polardot_fig2
+    PREFIX V${tag}
+    ${trace_option} ${ARGN}
+    VERILATOR_ARGS -O3 --x-assign fast
+                   -GANGLE_W=${angle_w} -GCOS_W=${cos_w}
+                   "-GPROM_FILE=\"${POLARDOT_PROM_DIR}/polardot_cos_a${angle_w}_c${cos_w}.hex\"")
+endfunction()
 foreach(widths IN LISTS POLARDOT_WIDTH_SETS)
   string(REPLACE ":" ";" pair ${widths})
   list(GET pair 0 angle_w)
   list(GET pair 1 cos_w)
-  set(tag a${angle_w}_c${cos_w})
-  verilate(polardot_vmodels
-    SOURCES ${POLARDOT_RTL_COMMON} ${POLARDOT_RTL_DIR}/polardot_fig2.v
-    TOP_MODULE polardot_fig2
-    PREFIX Vpolardot_fig2_${tag}
-    ${POLARDOT_TRACE_ARG}
-    VERILATOR_ARGS -O3 --x-assign fast --x-initial unique
-                   -GANGLE_W=${angle_w} -GCOS_W=${cos_w}
-                   "-GPROM_FILE=\"${POLARDOT_PROM_DIR}/polardot_cos_${tag}.hex\"")
+  polardot_verilate(polardot_vmodels polardot_fig2_a${angle_w}_c${cos_w} ${angle_w} ${cos_w} TRACE)
 endforeach()
+# The same block built for FST waveforms (Verilator builds one format per model).
+polardot_verilate(polardot_vmodels polardot_fig2_a12_c12_fst 12 12 TRACE_FST)
 target_compile_features(polardot_vmodels PUBLIC cxx_std_17)
 target_compile_definitions(polardot_vmodels PUBLIC POLARDOT_TRACE=$<BOOL:${POLARDOT_TRACE}>)
 # Verilator's own headers are not ours to warn about.
@@ -83,13 +89,14 @@ target_link_libraries(polardot_vmodels PUBLIC Threads::Threads)
 
 # ---------------------------------------------------------------- sim library and tools
 add_library(polardot_sim STATIC
+    sim/src/cli.cpp
     sim/src/stimulus.cpp
     sim/src/scoreboard.cpp
     sim/src/stream.cpp
     sim/src/vector_io.cpp
     sim/src/summary.cpp)
 target_include_directories(polardot_sim PUBLIC sim/include)
-target_link_libraries(polardot_sim PUBLIC polardot_golden PRIVATE polardot_warnings)
+target_link_libraries(polardot_sim PUBLIC polardot_golden CLI11::CLI11 PRIVATE polardot_warnings)
 
 add_executable(polardot-sim sim/polardot_sim.cpp)
 target_link_libraries(polardot-sim PRIVATE polardot_sim polardot_vmodels CLI11::CLI11 polardot_warnings)

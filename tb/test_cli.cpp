@@ -194,7 +194,7 @@ TEST_CASE("polardot-sim: unreadable inputs and outputs, bad options") {
     const std::string good = t.write("good.csv", "1,2,3,4\n");
     Run r = run(t, "'" + t.path("missing.csv") + "'");
     CHECK(r.status == 2);
-    CHECK(r.err.find("missing.csv:0: cannot open for reading") != std::string::npos);
+    CHECK(r.err.find("missing.csv: cannot open for reading") != std::string::npos);
     r = run(t, "'" + t.path("") + "'");
     CHECK(r.status == 2);
     CHECK(r.err.find("cannot read") != std::string::npos);

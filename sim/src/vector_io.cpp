@@ -30,7 +30,7 @@ std::string quoted(const std::string& s) {
 InputError::InputError(const std::string& source, std::uint64_t line, int field,
                        const std::string& what)
     : std::runtime_error(
-          source + ":" + std::to_string(line) + ": " +
+          source + (line ? ":" + std::to_string(line) : std::string{}) + ": " +
           (field > 0 ? "field " + std::to_string(field) + " (" + kFieldNames[field - 1] + "): "
                      : std::string{}) +
           what),

@@ -21,7 +21,31 @@ inline std::int32_t sign_extend(std::uint64_t value, int bits) {
                                      static_cast<std::int64_t>(m));
 }
 
-template <class VModel>
+// The registers of polardot_fig2, read from a Verilated root structure
+// (C++ or SystemC build alike).
+template <class Root>
+Fig2Registers read_fig2_registers(const Root& rt, const Widths& widths) {
+    const auto* r = &rt;
+    const int cos_bits = widths.cos_w + 1;
+    Fig2Registers g;
+    g.rg1 = r->polardot_fig2__DOT__rg1_q;
+    g.rg2 = r->polardot_fig2__DOT__rg2_q;
+    g.rg3 = r->polardot_fig2__DOT__rg3_q;
+    g.rg4 = r->polardot_fig2__DOT__rg4_q;
+    g.busy = r->polardot_fig2__DOT__busy_q != 0;
+    g.phase = r->polardot_fig2__DOT__phase_q;
+    g.rd_valid = r->polardot_fig2__DOT__rd_valid_q != 0;
+    g.rd_sel = r->polardot_fig2__DOT__rd_sel_q;
+    g.rg5 = sign_extend(r->polardot_fig2__DOT__rg5_q, cos_bits);
+    g.rg6 = sign_extend(r->polardot_fig2__DOT__rg6_q, cos_bits);
+    g.rg7 = sign_extend(r->polardot_fig2__DOT__rg7_q, cos_bits);
+    g.rg567_valid = r->polardot_fig2__DOT__rg567_valid_q != 0;
+    g.out_valid = r->polardot_fig2__DOT__out_valid_q != 0;
+    g.dot = sign_extend(r->polardot_fig2__DOT__dot_q, widths.cos_w + 2);
+    return g;
+}
+
+template <class VModel, class Trace = DefaultTrace>
 class Fig2Dut {
 public:
     Fig2Dut(const Widths& widths, bool tracing_allowed)
@@ -35,7 +59,7 @@ public:
         harness_.eval();
     }
 
-    Harness<VModel>& harness() { return harness_; }
+    Harness<VModel, Trace>& harness() { return harness_; }
 
     void set_inputs(const BlockInputs& in) {
         auto& t = harness_.top();
@@ -55,30 +79,11 @@ public:
     bool out_valid() const { return harness_.top().out_valid_o != 0; }
     std::int32_t dot() const { return sign_extend(harness_.top().dot_o, widths_.cos_w + 2); }
 
-    Fig2Registers registers() const {
-        const auto* r = harness_.top().rootp;
-        const int cos_bits = widths_.cos_w + 1;
-        Fig2Registers g;
-        g.rg1 = r->polardot_fig2__DOT__rg1_q;
-        g.rg2 = r->polardot_fig2__DOT__rg2_q;
-        g.rg3 = r->polardot_fig2__DOT__rg3_q;
-        g.rg4 = r->polardot_fig2__DOT__rg4_q;
-        g.busy = r->polardot_fig2__DOT__busy_q != 0;
-        g.phase = r->polardot_fig2__DOT__phase_q;
-        g.rd_valid = r->polardot_fig2__DOT__rd_valid_q != 0;
-        g.rd_sel = r->polardot_fig2__DOT__rd_sel_q;
-        g.rg5 = sign_extend(r->polardot_fig2__DOT__rg5_q, cos_bits);
-        g.rg6 = sign_extend(r->polardot_fig2__DOT__rg6_q, cos_bits);
-        g.rg7 = sign_extend(r->polardot_fig2__DOT__rg7_q, cos_bits);
-        g.rg567_valid = r->polardot_fig2__DOT__rg567_valid_q != 0;
-        g.out_valid = r->polardot_fig2__DOT__out_valid_q != 0;
-        g.dot = sign_extend(r->polardot_fig2__DOT__dot_q, widths_.cos_w + 2);
-        return g;
-    }
+    Fig2Registers registers() const { return read_fig2_registers(*harness_.top().rootp, widths_); }
 
 private:
     Widths widths_;
-    Harness<VModel> harness_;
+    Harness<VModel, Trace> harness_;
 };
 
 }  // namespace polardot::sim

@@ -6,11 +6,14 @@
 #include "Vpolardot_fig2_a10_c14___024root.h"
 #include "Vpolardot_fig2_a12_c12.h"
 #include "Vpolardot_fig2_a12_c12___024root.h"
+#include "Vpolardot_fig2_a12_c12_fst.h"
+#include "Vpolardot_fig2_a12_c12_fst___024root.h"
 #include "Vpolardot_fig2_a8_c8.h"
 #include "Vpolardot_fig2_a8_c8___024root.h"
 
 namespace polardot::sim {
 using Fig2Model_a12_c12 = Vpolardot_fig2_a12_c12;
+using Fig2Model_a12_c12_fst = Vpolardot_fig2_a12_c12_fst;  // built with --trace-fst
 using Fig2Model_a8_c8 = Vpolardot_fig2_a8_c8;
 using Fig2Model_a10_c14 = Vpolardot_fig2_a10_c14;
 }  // namespace polardot::sim

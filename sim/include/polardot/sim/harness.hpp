@@ -13,6 +13,7 @@
 #define POLARDOT_TRACE 1
 #endif
 #if POLARDOT_TRACE
+#include <verilated_fst_c.h>
 #include <verilated_vcd_c.h>
 #endif
 
@@ -29,7 +30,18 @@ struct TraceWindow {
     std::uint64_t to_clock = std::numeric_limits<std::uint64_t>::max();  // exclusive
 };
 
-template <class VModel>
+#if POLARDOT_TRACE
+using VcdTrace = VerilatedVcdC;
+using FstTrace = VerilatedFstC;
+#else
+struct VcdTrace {};  // tracing compiled out: open_trace() throws
+struct FstTrace {};
+#endif
+using DefaultTrace = VcdTrace;
+
+// Trace is VerilatedVcdC or VerilatedFstC, matching how VModel was built
+// (--trace or --trace-fst).
+template <class VModel, class Trace = DefaultTrace>
 class Harness {
 public:
     // tracing_allowed: whether open_vcd() may be called later.
@@ -55,14 +67,15 @@ public:
     const VModel& top() const { return *model_; }
     std::uint64_t clocks() const { return clocks_; }
 
-    // Dump every signal to a VCD file for the clocks in [window.from, window.to).
-    void open_vcd(const std::string& path, TraceWindow window = {}) {
+    // Dump every signal to a VCD (or FST) file for the clocks in
+    // [window.from, window.to).
+    void open_trace(const std::string& path, TraceWindow window = {}) {
         if (!tracing_allowed_) throw std::logic_error("Harness built without tracing allowed");
 #if POLARDOT_TRACE
-        trace_ = std::make_unique<VerilatedVcdC>();
+        trace_ = std::make_unique<Trace>();
         model_->trace(trace_.get(), 99);
         trace_->open(path.c_str());
-        if (!trace_->isOpen()) throw std::runtime_error("cannot open VCD file " + path);
+        if (!trace_->isOpen()) throw std::runtime_error("cannot open trace file " + path);
         window_ = window;
 #else
         (void)path;
@@ -114,7 +127,7 @@ private:
     std::unique_ptr<VerilatedContext> context_;
     std::unique_ptr<VModel> model_;
 #if POLARDOT_TRACE
-    std::unique_ptr<VerilatedVcdC> trace_;
+    std::unique_ptr<Trace> trace_;
     TraceWindow window_{};
 #endif
     bool tracing_allowed_;

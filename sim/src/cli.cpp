@@ -1,0 +1,126 @@
+#include "polardot/sim/cli.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+#include "polardot/sim/stimulus.hpp"
+#include "polardot/sim/vector_io.hpp"
+
+namespace polardot::sim {
+
+void add_sim_options(CLI::App& app, SimOptions& o) {
+    app.add_option("-i,--input,input", o.input,
+                   "CSV file of vectors, one per line alpha_n,beta_n,alpha_l,beta_l "
+                   "('#' comments and blank lines ignored), or - for standard input");
+    app.add_option("-u,--units", o.units, "unit of the input angles")
+        ->check(CLI::IsMember({"code", "deg", "rad"}))
+        ->capture_default_str();
+    app.add_option("-r,--random", o.random, "also feed N random vectors");
+    app.add_option("-s,--seed", o.seed, "seed of the random vectors and of the stall patterns")
+        ->capture_default_str();
+    app.add_flag("--corners", o.corners,
+                 "also feed the corner cases (quadrant boundaries of every sum, code 0, "
+                 "the largest code, N = L, opposite and orthogonal vectors)");
+    app.add_option("-o,--output", o.output,
+                   "write the results as CSV (alpha_n,beta_n,alpha_l,beta_l,dot_code,dot) "
+                   "to FILE, or - for standard output");
+    auto* vcd = app.add_option("--vcd", o.vcd, "dump the waveforms of the run to a VCD file");
+    auto* fst = app.add_option("--fst", o.fst, "dump the waveforms of the run to an FST file");
+    vcd->excludes(fst);
+    app.add_option("--trace-from", o.trace_from, "first clock to dump (with --vcd or --fst)")
+        ->capture_default_str();
+    app.add_option("--trace-to", o.trace_to,
+                   "dump the clocks before this one only (with --vcd or --fst)");
+    const auto probability = CLI::Validator(
+        [](std::string& s) -> std::string {
+            try {
+                std::size_t used = 0;
+                const double p = std::stod(s, &used);
+                if (used != s.size() || !(p >= 0.0 && p < 1.0)) return "must be in [0, 1)";
+            } catch (const std::exception&) {
+                return "must be a number in [0, 1)";
+            }
+            return {};
+        },
+        "P in [0,1)");
+    app.add_option("--stall-in", o.stall_in,
+                   "probability that the driver holds input valid low on a clock")
+        ->check(probability)
+        ->capture_default_str();
+    app.add_option("--stall-out", o.stall_out, "probability that output ready is low on a clock")
+        ->check(probability)
+        ->capture_default_str();
+    app.add_option("--burst", o.burst, "mean length of a stall run, in clocks (1: independent)")
+        ->check(CLI::Range(1.0, 1e6))
+        ->capture_default_str();
+}
+
+std::string check_sim_options(const SimOptions& o) {
+    if (o.input.empty() && !o.corners && o.random == 0) {
+        return "nothing to simulate: give an input file (or -), --corners or --random N";
+    }
+    if (!o.tracing() && (o.trace_from != 0 || o.trace_to)) {
+        return "--trace-from and --trace-to need --vcd FILE or --fst FILE";
+    }
+    if (o.trace_to && *o.trace_to <= o.trace_from) {
+        return "--trace-to must be after --trace-from";
+    }
+    return {};
+}
+
+std::vector<AngleVector> gather_vectors(const SimOptions& o, const Widths& widths) {
+    std::vector<AngleVector> vectors;
+    const AngleUnit unit = parse_unit(o.units);
+    if (!o.input.empty()) {
+        if (o.input == "-") {
+            vectors = read_vectors(std::cin, "<stdin>", widths, unit);
+        } else {
+            std::ifstream in(o.input);
+            if (!in) throw InputError(o.input, 0, 0, "cannot open for reading");
+            in.peek();  // a directory opens but fails on the first read
+            if (in.bad()) throw InputError(o.input, 0, 0, "cannot read (is it a directory?)");
+            vectors = read_vectors(in, o.input, widths, unit);
+        }
+    }
+    if (o.corners) {
+        for (const auto& v : corner_vectors(widths)) vectors.push_back(v);
+    }
+    if (o.random) {
+        for (const auto& v : random_vectors(widths, o.random, o.seed)) vectors.push_back(v);
+    }
+    if (vectors.empty()) {
+        throw InputError(o.input == "-" ? "<stdin>" : o.input, 0, 0, "no vectors to simulate");
+    }
+    return vectors;
+}
+
+RunOutputs::RunOutputs(const SimOptions& o) : trace_path_(o.trace_path()) {
+    if (!o.output.empty()) csv_ = std::make_unique<OutputFile>(o.output);
+    if (!trace_path_.empty()) {
+        trace_temp_ = temporary_name_for(trace_path_);
+        std::ofstream probe(trace_temp_);  // fail now, not after the run
+        if (!probe) throw std::runtime_error("cannot write " + trace_path_);
+    }
+}
+
+void RunOutputs::attach(StreamOptions& so, int cos_w) {
+    if (!csv_) return;
+    std::ostream& out = csv_->stream();
+    out << kResultHeader << '\n';
+    so.on_result = [&out, cos_w](const AngleVector& v, std::int32_t dot) {
+        write_result_line(out, v, dot, cos_w);
+    };
+}
+
+RunOutputs::~RunOutputs() {
+    if (!committed_ && !trace_temp_.empty()) std::remove(trace_temp_.c_str());
+}
+
+void RunOutputs::commit() {
+    if (!trace_path_.empty()) rename_into_place(trace_temp_, trace_path_);
+    committed_ = true;
+    if (csv_) csv_->commit();
+}
+
+}  // namespace polardot::sim
