@@ -87,6 +87,19 @@ target_include_directories(polardot_vmodels SYSTEM PUBLIC
     ${VERILATOR_ROOT}/include ${VERILATOR_ROOT}/include/vltstd)
 target_link_libraries(polardot_vmodels PUBLIC Threads::Threads)
 
+# The SystemC builds (Debian's libsystemc-dev 2.3.4 is built for C++17, the
+# standard this project uses throughout: the API version check links only if
+# they agree).
+add_library(polardot_scmodels STATIC)
+polardot_verilate(polardot_scmodels polardot_fig2_sc_a12_c12 12 12 TRACE SYSTEMC)
+polardot_verilate(polardot_scmodels polardot_fig2_sc_a12_c12_fst 12 12 TRACE_FST SYSTEMC)
+verilator_link_systemc(polardot_scmodels)
+target_compile_features(polardot_scmodels PUBLIC cxx_std_17)
+target_include_directories(polardot_scmodels SYSTEM PUBLIC
+    ${VERILATOR_ROOT}/include ${VERILATOR_ROOT}/include/vltstd)
+target_compile_definitions(polardot_scmodels PUBLIC POLARDOT_TRACE=$<BOOL:${POLARDOT_TRACE}>)
+target_link_libraries(polardot_scmodels PUBLIC Threads::Threads)
+
 # ---------------------------------------------------------------- sim library and tools
 add_library(polardot_sim STATIC
     sim/src/cli.cpp
@@ -100,6 +113,9 @@ target_link_libraries(polardot_sim PUBLIC polardot_golden CLI11::CLI11 PRIVATE p
 
 add_executable(polardot-sim sim/polardot_sim.cpp)
 target_link_libraries(polardot-sim PRIVATE polardot_sim polardot_vmodels CLI11::CLI11 polardot_warnings)
+
+add_executable(polardot-sim-sc sim/polardot_sim_sc.cpp)
+target_link_libraries(polardot-sim-sc PRIVATE polardot_sim polardot_scmodels CLI11::CLI11 polardot_warnings)
 
 # ---------------------------------------------------------------- tests
 include(CTest)
@@ -126,9 +142,18 @@ if(BUILD_TESTING)
   target_compile_definitions(test_cli PRIVATE
       POLARDOT_SIM_EXE="$<TARGET_FILE:polardot-sim>"
       POLARDOT_PROM_EXE="$<TARGET_FILE:polardot-prom>"
+      POLARDOT_SIM_SC_EXE="$<TARGET_FILE:polardot-sim-sc>"
       POLARDOT_PROM_DIR="${POLARDOT_PROM_DIR}")
-  add_dependencies(test_cli polardot-sim polardot-prom)
+  add_dependencies(test_cli polardot-sim polardot-sim-sc polardot-prom)
   catch_discover_tests(test_cli TEST_PREFIX "cli: ")
+
+  add_test(NAME sc.random_and_corners_under_stalls
+           COMMAND polardot-sim-sc --corners --random 100000 --seed 11
+                   --stall-in 0.3 --stall-out 0.4 --burst 3)
+  add_test(NAME sc.random_no_stalls_3_clocks_per_result
+           COMMAND polardot-sim-sc --random 100000 --seed 12)
+  set_tests_properties(sc.random_no_stalls_3_clocks_per_result PROPERTIES
+                       PASS_REGULAR_EXPRESSION "clocks per result   3.00.*PASS: 100000 results, 0 mismatches")
 
   add_test(NAME lint.verilator_wall
            COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/lint.sh)

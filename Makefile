@@ -2,17 +2,19 @@
 BUILD   ?= build
 JOBS    ?= $(shell nproc 2>/dev/null || echo 2)
 SIM     := $(BUILD)/polardot-sim
+MAKEFLAGS += --no-print-directory
 PROM    := $(BUILD)/polardot-prom
 SEED    ?= 1
 RANDOM_VECTORS ?= 100000
 
-.PHONY: help deps configure build test sim wave prom lint synth clean
+.PHONY: help deps configure build test sim sim-sc wave prom lint synth clean
 
 help:
 	@echo "polardot make targets:"
 	@echo "  make sim     corner cases + $(RANDOM_VECTORS) seeded random vectors through the Fig. 2"
 	@echo "               block, checked bit for bit; summary; VCD of the first 100 clocks"
-	@echo "  make test    build and run every test (CTest: Catch2, lint, synthesis check)"
+	@echo "  make sim-sc  the same stream through the SystemC bench (sc_clock, driver and monitor threads)"
+	@echo "  make test    build and run every test (CTest: Catch2, SystemC, lint, synthesis check)"
 	@echo "  make wave    short stream with stalls, traced to $(BUILD)/wave.vcd"
 	@echo "  make prom    regenerate the PROM1 tables in rtl/prom/ from the golden model"
 	@echo "  make lint    verilator --lint-only -Wall on all RTL"
@@ -39,6 +41,11 @@ sim: build
 	$(SIM) --corners --random $(RANDOM_VECTORS) --seed $(SEED) \
 	  --vcd $(BUILD)/sim.vcd --trace-to 100
 	@echo "waveform of the first 100 clocks: $(BUILD)/sim.vcd  (gtkwave $(BUILD)/sim.vcd)"
+
+sim-sc: build
+	$(BUILD)/polardot-sim-sc --corners --random $(RANDOM_VECTORS) --seed $(SEED) \
+	  --stall-in 0.2 --stall-out 0.3 --vcd $(BUILD)/sim-sc.vcd --trace-to 100
+	@echo "waveform of the first 100 clocks: $(BUILD)/sim-sc.vcd  (gtkwave $(BUILD)/sim-sc.vcd)"
 
 wave: build
 	$(SIM) --random 40 --seed 7 --stall-in 0.2 --stall-out 0.3 --burst 2 \

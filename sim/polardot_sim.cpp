@@ -43,7 +43,7 @@ int run(const polardot::sim::SimOptions& o, std::vector<polardot::AngleVector> v
         sim::run_stream(dut, &cycle_model, golden, sim::from_list(std::move(vectors)), so);
     dut.harness().close_trace();
     files.commit();
-    sim::print_summary(std::cerr, "seq (Fig. 2, one PROM)", kWidths, report);
+    sim::print_summary(std::cerr, "polardot-sim", "seq (Fig. 2, one PROM)", kWidths, report);
     return report.passed() ? 0 : 1;
 }
 

@@ -230,3 +230,28 @@ TEST_CASE("polardot-prom: writes the committed table and checks it") {
     r = run(t, "--angle-w 2 -o -", "", POLARDOT_PROM_EXE);
     CHECK(r.status == 2);
 }
+
+TEST_CASE("polardot-sim-sc: the SystemC bench gives the same CSV as the C++ bench") {
+    TempDir t;
+    const std::string cpp = t.path("cpp.csv");
+    const std::string sc = t.path("sc.csv");
+    const std::string args = "--corners --random 3000 --seed 21 --stall-in 0.3 --stall-out 0.3 -o ";
+    Run r = run(t, args + "'" + cpp + "'");
+    REQUIRE(r.status == 0);
+    r = run(t, args + "'" + sc + "'", "", POLARDOT_SIM_SC_EXE);
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    CHECK(r.err.find("polardot-sim-sc: design seq (Fig. 2, one PROM), SystemC") !=
+          std::string::npos);
+    CHECK(r.err.find("0 (cycle model)") != std::string::npos);
+    REQUIRE(read_file(cpp).size() > 3000 * 10);
+    CHECK(read_file(cpp) == read_file(sc));
+}
+
+TEST_CASE("polardot-sim-sc: bad input is refused before elaboration") {
+    TempDir t;
+    const std::string input = t.write("in.csv", "1,2,3\n");
+    const Run r = run(t, "'" + input + "'", "", POLARDOT_SIM_SC_EXE);
+    CHECK(r.status == 2);
+    CHECK(r.err.find("in.csv:1: expected 4 fields") != std::string::npos);
+}

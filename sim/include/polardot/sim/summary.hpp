@@ -8,7 +8,7 @@
 
 namespace polardot::sim {
 
-void print_summary(std::ostream& out, const std::string& design, const Widths& widths,
-                   const StreamReport& report);
+void print_summary(std::ostream& out, const std::string& program, const std::string& design,
+                   const Widths& widths, const StreamReport& report);
 
 }  // namespace polardot::sim

@@ -1,0 +1,88 @@
+// polardot-sim-sc: the SystemC bench of the Fig. 2 block.  The same options,
+// vectors, stall patterns, scoreboard and summary as polardot-sim; the block
+// is Verilator's --sc build, clocked by an sc_clock.
+#include <verilated.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <iostream>
+#include <systemc>
+
+#include "polardot/fig2_cycle_model.hpp"
+#include "polardot/golden.hpp"
+#include "polardot/sim/cli.hpp"
+#include "polardot/sim/sc_bench.hpp"
+#include "polardot/sim/sc_models.hpp"
+#include "polardot/sim/summary.hpp"
+
+namespace {
+
+constexpr polardot::Widths kWidths{12, 12};
+
+template <class Model, class Trace>
+int run(const polardot::sim::SimOptions& o, std::vector<polardot::AngleVector> vectors,
+        polardot::sim::RunOutputs& files) {
+    using namespace polardot;
+    Verilated::traceEverOn(o.tracing());
+    const GoldenModel golden(kWidths);
+    sim::StreamOptions so;
+    so.stall_in = o.stall_in;
+    so.stall_out = o.stall_out;
+    so.mean_burst = o.burst;
+    so.seed = o.seed;
+    so.context = "seed " + std::to_string(o.seed);
+    files.attach(so, kWidths.cos_w);
+    Fig2CycleModel cycle_model(golden);
+    sim::ScFig2Bench<Model, Trace> bench("bench", golden, sim::from_list(std::move(vectors)), so,
+                                         &cycle_model);
+    sc_core::sc_start(sc_core::SC_ZERO_TIME);  // complete elaboration
+    if (o.tracing()) {
+        sim::TraceWindow window;
+        window.from_clock = o.trace_from;
+        if (o.trace_to) window.to_clock = *o.trace_to;
+        bench.trace_to(files.trace_temp(), window);
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    sc_core::sc_start();
+    auto report = bench.report();
+    report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    bench.close_trace();
+    bench.dut.final();
+    files.commit();
+    sim::print_summary(std::cerr, "polardot-sim-sc", "seq (Fig. 2, one PROM), SystemC", kWidths,
+                       report);
+    return report.passed() && bench.done() ? 0 : 1;
+}
+
+}  // namespace
+
+int sc_main(int argc, char** argv) {
+    CLI::App app{
+        "polardot-sim-sc: the SystemC bench of the Fig. 2 block (ANGLE_W=12, COS_W=12).\n"
+        "Same options as polardot-sim; the block is Verilator's SystemC build under an "
+        "sc_clock,\nwith a driver and a monitor thread and the same scoreboard."};
+    polardot::sim::SimOptions o;
+    polardot::sim::add_sim_options(app, o);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        return app.exit(e) == 0 ? 0 : 2;
+    }
+    if (const std::string why = polardot::sim::check_sim_options(o); !why.empty()) {
+        std::cerr << "polardot-sim-sc: " << why << '\n';
+        return 2;
+    }
+    try {
+        auto vectors = polardot::sim::gather_vectors(o, kWidths);
+        polardot::sim::RunOutputs files(o);
+        if (!o.fst.empty()) {
+            return run<polardot::sim::Fig2ScModel_a12_c12_fst, polardot::sim::FstTrace>(
+                o, std::move(vectors), files);
+        }
+        return run<polardot::sim::Fig2ScModel_a12_c12, polardot::sim::VcdTrace>(
+            o, std::move(vectors), files);
+    } catch (const std::exception& e) {
+        std::cerr << "polardot-sim-sc: " << e.what() << '\n';
+        return 2;
+    }
+}
