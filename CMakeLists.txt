@@ -155,6 +155,12 @@ if(BUILD_TESTING)
   set_tests_properties(sc.random_no_stalls_3_clocks_per_result PROPERTIES
                        PASS_REGULAR_EXPRESSION "clocks per result   3.00.*PASS: 100000 results, 0 mismatches")
 
+  # TLM-2.0 targets; the cycle-accurate one runs the C++ Verilated build.
+  add_executable(test_tlm tb/test_tlm.cpp)
+  target_link_libraries(test_tlm PRIVATE polardot_sim polardot_vmodels polardot_warnings)
+  verilator_link_systemc(test_tlm)
+  add_test(NAME tlm.golden_and_rtl_targets COMMAND test_tlm)
+
   add_test(NAME lint.verilator_wall
            COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/lint.sh)
   add_test(NAME synth.fig2_ice40
