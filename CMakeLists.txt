@@ -68,7 +68,7 @@ function(polardot_verilate target tag angle_w cos_w trace_option)
     TOP_MODULE polardot_fig2
     PREFIX V${tag}
     ${trace_option} ${ARGN}
-    VERILATOR_ARGS -O3 --x-assign fast
+    VERILATOR_ARGS -O3 --x-assign fast --timescale 1ns/1ns
                    -GANGLE_W=${angle_w} -GCOS_W=${cos_w}
                    "-GPROM_FILE=\"${POLARDOT_PROM_DIR}/polardot_cos_a${angle_w}_c${cos_w}.hex\"")
 endfunction()
@@ -154,6 +154,15 @@ if(BUILD_TESTING)
            COMMAND polardot-sim-sc --random 100000 --seed 12)
   set_tests_properties(sc.random_no_stalls_3_clocks_per_result PROPERTIES
                        PASS_REGULAR_EXPRESSION "clocks per result   3.00.*PASS: 100000 results, 0 mismatches")
+
+  add_executable(test_waveform tb/test_waveform.cpp)
+  target_link_libraries(test_waveform PRIVATE polardot_sim polardot_catch_main polardot_warnings)
+  target_compile_definitions(test_waveform PRIVATE
+      POLARDOT_SIM_EXE="$<TARGET_FILE:polardot-sim>"
+      POLARDOT_SIM_SC_EXE="$<TARGET_FILE:polardot-sim-sc>"
+      POLARDOT_GTKW="${POLARDOT_RTL_DIR}/polardot_fig2.gtkw")
+  add_dependencies(test_waveform polardot-sim polardot-sim-sc)
+  catch_discover_tests(test_waveform TEST_PREFIX "wave: ")
 
   # TLM-2.0 targets; the cycle-accurate one runs the C++ Verilated build.
   add_executable(test_tlm tb/test_tlm.cpp)

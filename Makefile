@@ -7,7 +7,7 @@ PROM    := $(BUILD)/polardot-prom
 SEED    ?= 1
 RANDOM_VECTORS ?= 100000
 
-.PHONY: help deps configure build test sim sim-sc wave prom lint synth clean
+.PHONY: help deps configure build test sim sim-sc wave wave-fst wave-png prom lint synth clean
 
 help:
 	@echo "polardot make targets:"
@@ -15,7 +15,10 @@ help:
 	@echo "               block, checked bit for bit; summary; VCD of the first 100 clocks"
 	@echo "  make sim-sc  the same stream through the SystemC bench (sc_clock, driver and monitor threads)"
 	@echo "  make test    build and run every test (CTest: Catch2, SystemC, lint, synthesis check)"
-	@echo "  make wave    short stream with stalls, traced to $(BUILD)/wave.vcd"
+	@echo "  make wave    short stream with stalls traced to $(BUILD)/wave.vcd, opened in GTKWave"
+	@echo "               with the Fig. 2 view (rtl/polardot_fig2.gtkw) when a display is there"
+	@echo "  make wave-fst  the same as FST"
+	@echo "  make wave-png  regenerate docs/wave.png (GTKWave under Xvfb)"
 	@echo "  make prom    regenerate the PROM1 tables in rtl/prom/ from the golden model"
 	@echo "  make lint    verilator --lint-only -Wall on all RTL"
 	@echo "  make synth   Yosys synth_ice40 on the Fig. 2 block; resources and checks"
@@ -48,10 +51,13 @@ sim-sc: build
 	@echo "waveform of the first 100 clocks: $(BUILD)/sim-sc.vcd  (gtkwave $(BUILD)/sim-sc.vcd)"
 
 wave: build
-	$(SIM) --random 40 --seed 7 --stall-in 0.2 --stall-out 0.3 --burst 2 \
-	  --vcd $(BUILD)/wave.vcd
-	@echo "waveform: $(abspath $(BUILD))/wave.vcd"
-	@echo "open it:  gtkwave $(abspath $(BUILD))/wave.vcd"
+	@bash scripts/wave.sh $(BUILD) vcd
+
+wave-fst: build
+	@bash scripts/wave.sh $(BUILD) fst
+
+wave-png: build
+	@bash scripts/wave-screenshot.sh $(BUILD)
 
 prom: configure
 	cmake --build $(BUILD) --target polardot-prom -j $(JOBS)

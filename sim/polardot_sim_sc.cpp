@@ -57,6 +57,12 @@ int run(const polardot::sim::SimOptions& o, std::vector<polardot::AngleVector> v
 }  // namespace
 
 int sc_main(int argc, char** argv) {
+    // The RTL is Verilated with a 1 ns time precision; SystemC must agree.
+    sc_core::sc_set_time_resolution(1, sc_core::SC_NS);
+    // Standard output may carry the result CSV: no kernel chatter there (the
+    // SystemC banner goes to standard error; SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1
+    // in the environment silences it).
+    sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
     CLI::App app{
         "polardot-sim-sc: the SystemC bench of the Fig. 2 block (ANGLE_W=12, COS_W=12).\n"
         "Same options as polardot-sim; the block is Verilator's SystemC build under an "
