@@ -169,6 +169,11 @@ if(BUILD_TESTING)
   target_link_libraries(test_tlm PRIVATE polardot_sim polardot_vmodels polardot_warnings)
   verilator_link_systemc(test_tlm)
   add_test(NAME tlm.golden_and_rtl_targets COMMAND test_tlm)
+  add_executable(example_tlm_initiator examples/tlm_initiator.cpp)
+  target_link_libraries(example_tlm_initiator PRIVATE polardot_sim polardot_vmodels)
+  verilator_link_systemc(example_tlm_initiator)
+  add_test(NAME tlm.readme_example COMMAND example_tlm_initiator)
+  set_tests_properties(tlm.readme_example PROPERTIES PASS_REGULAR_EXPRESSION "after 60 ns")
 
   add_test(NAME lint.verilator_wall
            COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/lint.sh)
