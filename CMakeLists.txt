@@ -41,6 +41,7 @@ add_library(polardot_golden STATIC
     golden/src/prom_hex.cpp
     golden/src/output_file.cpp
     golden/src/fig2_cycle_model.cpp
+    golden/src/pipe_cycle_model.cpp
     golden/src/accuracy.cpp)
 target_include_directories(polardot_golden PUBLIC golden/include)
 target_link_libraries(polardot_golden PUBLIC Threads::Threads PRIVATE polardot_warnings)
@@ -57,15 +58,15 @@ target_link_libraries(polardot-accuracy PRIVATE polardot_golden CLI11::CLI11 pol
 # path.
 add_library(polardot_vmodels STATIC)
 set(POLARDOT_WIDTH_SETS "12:12" "8:8" "10:14")
-# polardot_verilate(TARGET TAG ANGLE_W COS_W TRACE_OPTION SC_OPTION): one
-# Verilated build of polardot_fig2 as class V<TAG>.
-function(polardot_verilate target tag angle_w cos_w trace_option)
+# polardot_verilate(TARGET TOP TAG ANGLE_W COS_W TRACE_OPTION [SYSTEMC]): one
+# Verilated build of the block TOP as class V<TAG>.
+function(polardot_verilate target top tag angle_w cos_w trace_option)
   if(NOT POLARDOT_TRACE)
     set(trace_option "")
   endif()
   verilate(${target}
-    SOURCES ${POLARDOT_RTL_COMMON} ${POLARDOT_RTL_DIR}/polardot_fig2.v
-    TOP_MODULE polardot_fig2
+    SOURCES ${POLARDOT_RTL_COMMON} ${POLARDOT_RTL_DIR}/${top}.v
+    TOP_MODULE ${top}
     PREFIX V${tag}
     ${trace_option} ${ARGN}
     VERILATOR_ARGS -O3 --x-assign fast --timescale 1ns/1ns
@@ -76,10 +77,13 @@ foreach(widths IN LISTS POLARDOT_WIDTH_SETS)
   string(REPLACE ":" ";" pair ${widths})
   list(GET pair 0 angle_w)
   list(GET pair 1 cos_w)
-  polardot_verilate(polardot_vmodels polardot_fig2_a${angle_w}_c${cos_w} ${angle_w} ${cos_w} TRACE)
+  foreach(top IN ITEMS polardot_fig2 polardot_pipe)
+    polardot_verilate(polardot_vmodels ${top} ${top}_a${angle_w}_c${cos_w} ${angle_w} ${cos_w} TRACE)
+  endforeach()
 endforeach()
-# The same block built for FST waveforms (Verilator builds one format per model).
-polardot_verilate(polardot_vmodels polardot_fig2_a12_c12_fst 12 12 TRACE_FST)
+# The same blocks built for FST waveforms (Verilator builds one format per model).
+polardot_verilate(polardot_vmodels polardot_fig2 polardot_fig2_a12_c12_fst 12 12 TRACE_FST)
+polardot_verilate(polardot_vmodels polardot_pipe polardot_pipe_a12_c12_fst 12 12 TRACE_FST)
 target_compile_features(polardot_vmodels PUBLIC cxx_std_17)
 target_compile_definitions(polardot_vmodels PUBLIC POLARDOT_TRACE=$<BOOL:${POLARDOT_TRACE}>)
 # Verilator's own headers are not ours to warn about.
@@ -91,8 +95,10 @@ target_link_libraries(polardot_vmodels PUBLIC Threads::Threads)
 # standard this project uses throughout: the API version check links only if
 # they agree).
 add_library(polardot_scmodels STATIC)
-polardot_verilate(polardot_scmodels polardot_fig2_sc_a12_c12 12 12 TRACE SYSTEMC)
-polardot_verilate(polardot_scmodels polardot_fig2_sc_a12_c12_fst 12 12 TRACE_FST SYSTEMC)
+polardot_verilate(polardot_scmodels polardot_fig2 polardot_fig2_sc_a12_c12 12 12 TRACE SYSTEMC)
+polardot_verilate(polardot_scmodels polardot_fig2 polardot_fig2_sc_a12_c12_fst 12 12 TRACE_FST SYSTEMC)
+polardot_verilate(polardot_scmodels polardot_pipe polardot_pipe_sc_a12_c12 12 12 TRACE SYSTEMC)
+polardot_verilate(polardot_scmodels polardot_pipe polardot_pipe_sc_a12_c12_fst 12 12 TRACE_FST SYSTEMC)
 verilator_link_systemc(polardot_scmodels)
 target_compile_features(polardot_scmodels PUBLIC cxx_std_17)
 target_include_directories(polardot_scmodels SYSTEM PUBLIC
@@ -133,9 +139,9 @@ if(BUILD_TESTING)
   target_compile_definitions(test_prom_files PRIVATE POLARDOT_PROM_DIR="${POLARDOT_PROM_DIR}")
   catch_discover_tests(test_prom_files TEST_PREFIX "prom: ")
 
-  add_executable(test_fig2 tb/test_fig2.cpp)
-  target_link_libraries(test_fig2 PRIVATE polardot_sim polardot_vmodels polardot_catch_main polardot_warnings)
-  catch_discover_tests(test_fig2 TEST_PREFIX "fig2: " PROPERTIES TIMEOUT 900)
+  add_executable(test_rtl tb/test_rtl.cpp)
+  target_link_libraries(test_rtl PRIVATE polardot_sim polardot_vmodels polardot_catch_main polardot_warnings)
+  catch_discover_tests(test_rtl TEST_PREFIX "rtl: " PROPERTIES TIMEOUT 900)
 
   add_executable(test_cli tb/test_cli.cpp)
   target_link_libraries(test_cli PRIVATE polardot_sim polardot_catch_main polardot_warnings)

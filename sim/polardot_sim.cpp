@@ -18,14 +18,14 @@ namespace {
 
 constexpr polardot::Widths kWidths{12, 12};
 
-// One run on a model built for the trace format asked for.
-template <class Model, class Trace>
+// One run of a design on a model built for the trace format asked for.
+template <class Design, class Model, class Trace>
 int run(const polardot::sim::SimOptions& o, std::vector<polardot::AngleVector> vectors,
         polardot::sim::RunOutputs& files) {
     using namespace polardot;
     const GoldenModel golden(kWidths);
-    Fig2CycleModel cycle_model(golden);
-    sim::Fig2Dut<Model, Trace> dut(kWidths, o.tracing());
+    typename Design::CycleModel cycle_model(golden);
+    sim::BlockDut<Model, Design, Trace> dut(kWidths, o.tracing());
     if (o.tracing()) {
         sim::TraceWindow window;
         window.from_clock = o.trace_from;
@@ -43,7 +43,7 @@ int run(const polardot::sim::SimOptions& o, std::vector<polardot::AngleVector> v
         sim::run_stream(dut, &cycle_model, golden, sim::from_list(std::move(vectors)), so);
     dut.harness().close_trace();
     files.commit();
-    sim::print_summary(std::cerr, "polardot-sim", "seq (Fig. 2, one PROM)", kWidths, report);
+    sim::print_summary(std::cerr, "polardot-sim", Design::kTitle, kWidths, report);
     return report.passed() ? 0 : 1;
 }
 
@@ -51,8 +51,9 @@ int run(const polardot::sim::SimOptions& o, std::vector<polardot::AngleVector> v
 
 int main(int argc, char** argv) {
     CLI::App app{
-        "polardot-sim: run angle vectors through the Verilated Fig. 2 block (ANGLE_W=12, "
-        "COS_W=12)\nand check every result bit for bit against the golden model, and every "
+        "polardot-sim: run angle vectors through a Verilated block (ANGLE_W=12, COS_W=12):\n"
+        "the paper's Fig. 2 (--design seq) or the pipelined one (--design pipe),\nand check every "
+        "result bit for bit against the golden model, and every "
         "register\nagainst the cycle model on every clock.\n"
         "The summary goes to standard error; the exit status is 0 only when every result "
         "matched,\n1 on a mismatch, 2 on bad input or options."};
@@ -70,12 +71,15 @@ int main(int argc, char** argv) {
     try {
         auto vectors = polardot::sim::gather_vectors(o, kWidths);
         polardot::sim::RunOutputs files(o);
-        if (!o.fst.empty()) {
-            return run<polardot::sim::Fig2Model_a12_c12_fst, polardot::sim::FstTrace>(
-                o, std::move(vectors), files);
+        using namespace polardot::sim;
+        const bool fst = !o.fst.empty();
+        if (o.design == "pipe") {
+            return fst ? run<PipeDesign, PipeModel_a12_c12_fst, FstTrace>(o, std::move(vectors),
+                                                                          files)
+                       : run<PipeDesign, PipeModel_a12_c12, VcdTrace>(o, std::move(vectors), files);
         }
-        return run<polardot::sim::Fig2Model_a12_c12, polardot::sim::VcdTrace>(o, std::move(vectors),
-                                                                              files);
+        return fst ? run<Fig2Design, Fig2Model_a12_c12_fst, FstTrace>(o, std::move(vectors), files)
+                   : run<Fig2Design, Fig2Model_a12_c12, VcdTrace>(o, std::move(vectors), files);
     } catch (const std::exception& e) {
         std::cerr << "polardot-sim: " << e.what() << '\n';
         return 2;

@@ -19,7 +19,7 @@ namespace {
 
 constexpr polardot::Widths kWidths{12, 12};
 
-template <class Model, class Trace>
+template <class Design, class Model, class Trace>
 int run(const polardot::sim::SimOptions& o, std::vector<polardot::AngleVector> vectors,
         polardot::sim::RunOutputs& files) {
     using namespace polardot;
@@ -32,9 +32,9 @@ int run(const polardot::sim::SimOptions& o, std::vector<polardot::AngleVector> v
     so.seed = o.seed;
     so.context = "seed " + std::to_string(o.seed);
     files.attach(so, kWidths.cos_w);
-    Fig2CycleModel cycle_model(golden);
-    sim::ScFig2Bench<Model, Trace> bench("bench", golden, sim::from_list(std::move(vectors)), so,
-                                         &cycle_model);
+    typename Design::CycleModel cycle_model(golden);
+    sim::ScBench<Model, Design, Trace> bench("bench", golden, sim::from_list(std::move(vectors)),
+                                             so, &cycle_model);
     sc_core::sc_start(sc_core::SC_ZERO_TIME);  // complete elaboration
     if (o.tracing()) {
         sim::TraceWindow window;
@@ -49,8 +49,8 @@ int run(const polardot::sim::SimOptions& o, std::vector<polardot::AngleVector> v
     bench.close_trace();
     bench.dut.final();
     files.commit();
-    sim::print_summary(std::cerr, "polardot-sim-sc", "seq (Fig. 2, one PROM), SystemC", kWidths,
-                       report);
+    sim::print_summary(std::cerr, "polardot-sim-sc", std::string(Design::kTitle) + ", SystemC",
+                       kWidths, report);
     return report.passed() && bench.done() ? 0 : 1;
 }
 
@@ -64,7 +64,7 @@ int sc_main(int argc, char** argv) {
     // in the environment silences it).
     sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
     CLI::App app{
-        "polardot-sim-sc: the SystemC bench of the Fig. 2 block (ANGLE_W=12, COS_W=12).\n"
+        "polardot-sim-sc: the SystemC bench of the blocks (ANGLE_W=12, COS_W=12).\n"
         "Same options as polardot-sim; the block is Verilator's SystemC build under an "
         "sc_clock,\nwith a driver and a monitor thread and the same scoreboard."};
     polardot::sim::SimOptions o;
@@ -81,12 +81,17 @@ int sc_main(int argc, char** argv) {
     try {
         auto vectors = polardot::sim::gather_vectors(o, kWidths);
         polardot::sim::RunOutputs files(o);
-        if (!o.fst.empty()) {
-            return run<polardot::sim::Fig2ScModel_a12_c12_fst, polardot::sim::FstTrace>(
-                o, std::move(vectors), files);
+        using namespace polardot::sim;
+        const bool fst = !o.fst.empty();
+        if (o.design == "pipe") {
+            return fst ? run<PipeDesign, PipeScModel_a12_c12_fst, FstTrace>(o, std::move(vectors),
+                                                                            files)
+                       : run<PipeDesign, PipeScModel_a12_c12, VcdTrace>(o, std::move(vectors),
+                                                                        files);
         }
-        return run<polardot::sim::Fig2ScModel_a12_c12, polardot::sim::VcdTrace>(
-            o, std::move(vectors), files);
+        return fst ? run<Fig2Design, Fig2ScModel_a12_c12_fst, FstTrace>(o, std::move(vectors),
+                                                                        files)
+                   : run<Fig2Design, Fig2ScModel_a12_c12, VcdTrace>(o, std::move(vectors), files);
     } catch (const std::exception& e) {
         std::cerr << "polardot-sim-sc: " << e.what() << '\n';
         return 2;

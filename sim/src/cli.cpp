@@ -10,6 +10,11 @@
 namespace polardot::sim {
 
 void add_sim_options(CLI::App& app, SimOptions& o) {
+    app.add_option("-d,--design", o.design,
+                   "the block: seq (the paper's Fig. 2, one PROM, 3 clocks a result) or pipe "
+                   "(three PROM1 copies, one result a clock)")
+        ->check(CLI::IsMember({"seq", "pipe"}))
+        ->capture_default_str();
     app.add_option("-i,--input,input", o.input,
                    "CSV file of vectors, one per line alpha_n,beta_n,alpha_l,beta_l "
                    "('#' comments and blank lines ignored), or - for standard input");

@@ -39,8 +39,12 @@ public:
     explicit Fig2CycleModel(const GoldenModel& golden) : golden_(golden) {}
 
     // Outputs during the current clock, a function of the registers alone
-    // (in_ready does not depend on out_ready).
-    bool in_ready() const { return !regs_.busy || regs_.phase == 2; }
+    // (in_ready does not depend on out_ready; the argument is for symmetry
+    // with PipeCycleModel).
+    bool in_ready(bool out_ready = false) const {
+        (void)out_ready;
+        return !regs_.busy || regs_.phase == 2;
+    }
     bool out_valid() const { return regs_.out_valid; }
     std::int32_t dot() const { return regs_.dot; }
     const Fig2Registers& registers() const { return regs_; }

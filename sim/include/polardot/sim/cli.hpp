@@ -17,6 +17,7 @@
 namespace polardot::sim {
 
 struct SimOptions {
+    std::string design = "seq";  // seq: Fig. 2, one PROM; pipe: one result per clock
     std::string input;
     std::string units = "code";
     std::uint64_t random = 0;

@@ -1,7 +1,8 @@
-// Fig2Dut: the pins and registers of a Verilated polardot_fig2, for
-// run_stream().  VModel is the Verilated class (any ANGLE_W / COS_W build);
-// its registers are read from the model's root structure, where Verilator
-// keeps them under their RTL names (polardot_fig2__DOT__rg5_q).  Marking
+// BlockDut: the pins and registers of a Verilated polardot_fig2 or
+// polardot_pipe, for run_stream().  VModel is the Verilated class (any
+// ANGLE_W / COS_W build); Design says which block it is and how to read its
+// registers from the model's root structure, where Verilator keeps them
+// under their RTL names (polardot_fig2__DOT__rg5_q).  Marking
 // them public_flat_rd instead would add VerilatedScope objects, whose
 // destructors deadlock in Verilator 5.006 when two models are alive.
 #pragma once
@@ -9,6 +10,7 @@
 #include <cstdint>
 
 #include "polardot/fig2_cycle_model.hpp"
+#include "polardot/pipe_cycle_model.hpp"
 #include "polardot/sim/harness.hpp"
 
 namespace polardot::sim {
@@ -45,10 +47,56 @@ Fig2Registers read_fig2_registers(const Root& rt, const Widths& widths) {
     return g;
 }
 
-template <class VModel, class Trace = DefaultTrace>
-class Fig2Dut {
+// The registers of polardot_pipe.
+template <class Root>
+PipeRegisters read_pipe_registers(const Root& rt, const Widths& widths) {
+    const auto* r = &rt;
+    const int cos_bits = widths.cos_w + 1;
+    PipeRegisters g;
+    g.rg1 = r->polardot_pipe__DOT__rg1_q;
+    g.rg2 = r->polardot_pipe__DOT__rg2_q;
+    g.rg3 = r->polardot_pipe__DOT__rg3_q;
+    g.rg4 = r->polardot_pipe__DOT__rg4_q;
+    const unsigned valid = r->polardot_pipe__DOT__valid_q;  // [3:1], bit 0 is stage 1
+    g.valid1 = (valid & 1U) != 0;
+    g.valid2 = (valid & 2U) != 0;
+    g.valid3 = (valid & 4U) != 0;
+    g.rg5 = sign_extend(r->polardot_pipe__DOT__rg5_q, cos_bits);
+    g.rg6 = sign_extend(r->polardot_pipe__DOT__rg6_q, cos_bits);
+    g.rg7 = sign_extend(r->polardot_pipe__DOT__rg7_q, cos_bits);
+    g.out_valid = r->polardot_pipe__DOT__out_valid_q != 0;
+    g.dot = sign_extend(r->polardot_pipe__DOT__dot_q, widths.cos_w + 2);
+    return g;
+}
+
+// The two blocks: their registers, cycle models and names.
+struct Fig2Design {
+    using Registers = Fig2Registers;
+    using CycleModel = Fig2CycleModel;
+    static constexpr const char* kName = "seq";
+    static constexpr const char* kTitle = "seq (Fig. 2, one PROM)";
+    template <class Root>
+    static Registers read(const Root& r, const Widths& w) {
+        return read_fig2_registers(r, w);
+    }
+};
+struct PipeDesign {
+    using Registers = PipeRegisters;
+    using CycleModel = PipeCycleModel;
+    static constexpr const char* kName = "pipe";
+    static constexpr const char* kTitle = "pipe (one result per clock, three PROM1 copies)";
+    template <class Root>
+    static Registers read(const Root& r, const Widths& w) {
+        return read_pipe_registers(r, w);
+    }
+};
+
+template <class VModel, class Design, class Trace = DefaultTrace>
+class BlockDut {
 public:
-    Fig2Dut(const Widths& widths, bool tracing_allowed)
+    using Registers = typename Design::Registers;
+
+    BlockDut(const Widths& widths, bool tracing_allowed)
         : widths_(widths), harness_(tracing_allowed) {
         auto& t = harness_.top();
         t.rst_ni = 0;
@@ -79,11 +127,16 @@ public:
     bool out_valid() const { return harness_.top().out_valid_o != 0; }
     std::int32_t dot() const { return sign_extend(harness_.top().dot_o, widths_.cos_w + 2); }
 
-    Fig2Registers registers() const { return read_fig2_registers(*harness_.top().rootp, widths_); }
+    Registers registers() const { return Design::read(*harness_.top().rootp, widths_); }
 
 private:
     Widths widths_;
     Harness<VModel, Trace> harness_;
 };
+
+template <class VModel, class Trace = DefaultTrace>
+using Fig2Dut = BlockDut<VModel, Fig2Design, Trace>;
+template <class VModel, class Trace = DefaultTrace>
+using PipeDut = BlockDut<VModel, PipeDesign, Trace>;
 
 }  // namespace polardot::sim

@@ -1,4 +1,5 @@
-// ScFig2Bench: the SystemC testbench of a Verilated (--sc) polardot_fig2.
+// ScBench: the SystemC testbench of a Verilated (--sc) polardot_fig2 or
+// polardot_pipe (Design: Fig2Design or PipeDesign).
 //
 // An sc_clock drives the block; a driver thread presents vectors with
 // valid/ready (input gaps from a StallPattern), a monitor thread takes
@@ -24,15 +25,16 @@
 
 namespace polardot::sim {
 
-template <class VModel, class Trace = DefaultTrace>
-class ScFig2Bench : public sc_core::sc_module {
+template <class VModel, class Design = Fig2Design, class Trace = DefaultTrace>
+class ScBench : public sc_core::sc_module {
 public:
-    SC_HAS_PROCESS(ScFig2Bench);
+    using CycleModel = typename Design::CycleModel;
+    SC_HAS_PROCESS(ScBench);
 
     // cycle_model: when given, compared with the block's registers after
     // every rising edge (it must start in its reset state).
-    ScFig2Bench(sc_core::sc_module_name name, const GoldenModel& golden, VectorSource source,
-                const StreamOptions& opt, Fig2CycleModel* cycle_model = nullptr)
+    ScBench(sc_core::sc_module_name name, const GoldenModel& golden, VectorSource source,
+            const StreamOptions& opt, CycleModel* cycle_model = nullptr)
         : sc_module(name),
           clk("clk", sc_core::sc_time(10, sc_core::SC_NS)),
           dut("dut"),
@@ -153,7 +155,7 @@ private:
             seen.in_valid = in_valid.read();
             seen.vector = {alpha_n.read(), beta_n.read(), alpha_l.read(), beta_l.read()};
             seen.out_ready = ready;
-            if (model_ && seen.rst_n && model_->in_ready() != in_ready.read()) {
+            if (model_ && seen.rst_n && model_->in_ready(ready) != in_ready.read()) {
                 ++report_.cycle_mismatches;
                 board_.note_failure("clock " + std::to_string(report_.clocks) +
                                     ": in_ready differs from the cycle model");
@@ -182,7 +184,7 @@ private:
                 wait(sc_core::SC_ZERO_TIME);
                 wait(sc_core::SC_ZERO_TIME);
                 model_->step(seen);
-                const Fig2Registers rtl = read_fig2_registers(*dut.rootp, golden_.widths());
+                const auto rtl = Design::read(*dut.rootp, golden_.widths());
                 if (!(rtl == model_->registers())) {
                     ++report_.cycle_mismatches;
                     board_.note_failure(
@@ -243,7 +245,7 @@ private:
         beta_l{"beta_l"}, dot{"dot"};
 
     const GoldenModel& golden_;
-    Fig2CycleModel* model_;
+    CycleModel* model_;
     VectorSource source_;
     StreamOptions opt_;
     Scoreboard board_;

@@ -16,6 +16,7 @@
 
 #include "polardot/fig2_cycle_model.hpp"
 #include "polardot/golden.hpp"
+#include "polardot/pipe_cycle_model.hpp"
 #include "polardot/sim/scoreboard.hpp"
 #include "polardot/sim/stimulus.hpp"
 
@@ -60,11 +61,12 @@ struct StreamReport {
 };
 
 std::string describe(const Fig2Registers& r);
+std::string describe(const PipeRegisters& r);
 
 // No cycle model: run_stream<Dut, NoCycleModel>(dut, nullptr, ...).
 struct NoCycleModel {
     void step(const BlockInputs&) {}
-    bool in_ready() const { return true; }
+    bool in_ready(bool) const { return true; }
     Fig2Registers registers() const { return {}; }
 };
 
@@ -124,10 +126,10 @@ StreamReport run_stream(Dut& dut, CycleModel* model, const GoldenModel& golden, 
         const std::int32_t dot = dut.dot();
         bool progress = false;
 
-        if (model && !resetting && model->in_ready() != in_ready) {
+        if (model && !resetting && model->in_ready(in.out_ready) != in_ready) {
             ++rep.cycle_mismatches;
             fail("in_ready " + std::to_string(in_ready) + ", cycle model says " +
-                 std::to_string(model->in_ready()));
+                 std::to_string(model->in_ready(in.out_ready)));
         }
         if (!resetting) {
             if (last_out_held && (!out_valid || dot != last_dot)) {

@@ -19,9 +19,9 @@
 #include "polardot/sim/fig2_dut.hpp"
 
 // SystemC and TLM-2.0.
+#include <tlm_utils/simple_target_socket.h>
 #include <systemc>
 #include <tlm>
-#include <tlm_utils/simple_target_socket.h>
 
 #include <cstdint>
 #include <cstring>

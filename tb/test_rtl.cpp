@@ -7,6 +7,7 @@
 
 #include "polardot/fig2_cycle_model.hpp"
 #include "polardot/golden.hpp"
+#include "polardot/pipe_cycle_model.hpp"
 #include "polardot/sim/fig2_dut.hpp"
 #include "polardot/sim/fig2_models.hpp"
 #include "polardot/sim/stimulus.hpp"
@@ -18,25 +19,27 @@ using namespace polardot::sim;
 
 namespace {
 
-struct Set12 {
-    using Model = Fig2Model_a12_c12;
-    static constexpr Widths widths{12, 12};
+// A block (design) at a parameter set, as a type for TEMPLATE_TEST_CASE.
+template <class VModel, class DesignT, int AngleW, int CosW>
+struct Set {
+    using Model = VModel;
+    using Design = DesignT;
+    using CycleModel = typename DesignT::CycleModel;
+    static constexpr Widths widths{AngleW, CosW};
 };
-struct Set8 {
-    using Model = Fig2Model_a8_c8;
-    static constexpr Widths widths{8, 8};
-};
-struct Set10x14 {
-    using Model = Fig2Model_a10_c14;
-    static constexpr Widths widths{10, 14};
-};
+using Seq12 = Set<Fig2Model_a12_c12, Fig2Design, 12, 12>;
+using Seq8 = Set<Fig2Model_a8_c8, Fig2Design, 8, 8>;
+using Seq10x14 = Set<Fig2Model_a10_c14, Fig2Design, 10, 14>;
+using Pipe12 = Set<PipeModel_a12_c12, PipeDesign, 12, 12>;
+using Pipe8 = Set<PipeModel_a8_c8, PipeDesign, 8, 8>;
+using Pipe10x14 = Set<PipeModel_a10_c14, PipeDesign, 10, 14>;
 
 // One block, its golden model and cycle model, fresh from reset.
-template <class Set>
+template <class S>
 struct Bench {
-    GoldenModel golden{Set::widths};
-    Fig2CycleModel model{golden};
-    Fig2Dut<typename Set::Model> dut{Set::widths, false};
+    GoldenModel golden{S::widths};
+    typename S::CycleModel model{golden};
+    BlockDut<typename S::Model, typename S::Design> dut{S::widths, false};
 
     StreamReport run(VectorSource source, StreamOptions opt) {
         return run_stream(dut, &model, golden, std::move(source), opt);
@@ -69,8 +72,8 @@ StreamOptions options(std::uint64_t seed, const std::string& what) {
 
 }  // namespace
 
-TEMPLATE_TEST_CASE("corner cases, bit-exact, registers every clock", "[corners]", Set12, Set8,
-                   Set10x14) {
+TEMPLATE_TEST_CASE("corner cases, bit-exact, registers every clock", "[corners]", Seq12, Seq8,
+                   Seq10x14, Pipe12, Pipe8, Pipe10x14) {
     Bench<TestType> b;
     const auto corners = corner_vectors(TestType::widths);
     const auto r = b.run(from_list(corners), options(1, "corners"));
@@ -80,7 +83,7 @@ TEMPLATE_TEST_CASE("corner cases, bit-exact, registers every clock", "[corners]"
 }
 
 TEMPLATE_TEST_CASE("corner cases under input gaps and bursty back-pressure", "[corners][stall]",
-                   Set12, Set8, Set10x14) {
+                   Seq12, Seq8, Seq10x14, Pipe12, Pipe8, Pipe10x14) {
     Bench<TestType> b;
     const auto corners = corner_vectors(TestType::widths);
     auto opt = options(tb::test_seed(2), "corners, stalls");
@@ -94,8 +97,11 @@ TEMPLATE_TEST_CASE("corner cases under input gaps and bursty back-pressure", "[c
 
 // 12/12 is the paper's; 10/14 is the second parameter set, so the
 // parameters are real.
-TEMPLATE_TEST_CASE("10^6 random vectors: bit-exact, 3 clocks per result, within 2 LSB", "[random]",
-                   Set12, Set10x14) {
+// 12/12 is the paper's; 10/14 is the second parameter set, so the
+// parameters are real.
+TEMPLATE_TEST_CASE("10^6 random vectors: bit-exact, sustained throughput, within 2 LSB", "[random]",
+                   Seq12, Seq10x14, Pipe12, Pipe10x14) {
+    using CM = typename TestType::CycleModel;
     Bench<TestType> b;
     const Widths w = TestType::widths;
     const std::uint64_t seed = tb::test_seed(1000 * w.angle_w + w.cos_w);
@@ -103,38 +109,40 @@ TEMPLATE_TEST_CASE("10^6 random vectors: bit-exact, 3 clocks per result, within 
     const auto r = b.run(random_source(w, n, seed), options(seed, "random " + w.tag()));
     require_clean(r);
     REQUIRE(r.results == n);
-    // Sustained: 3 clocks a result, plus the latency of the last one.
-    REQUIRE(r.clocks <= 3 * n + Fig2CycleModel::kLatency);
-    REQUIRE(r.clocks >= 3 * n);
+    // Sustained: 3 clocks a result (seq) or 1 (pipe), plus the latency of the last one.
+    REQUIRE(r.clocks <= CM::kClocksPerResult * n + CM::kLatency);
+    REQUIRE(r.clocks >= CM::kClocksPerResult * n);
     INFO("worst " << r.error.worst_lsb << " LSB at " << format_vector(r.error.worst_vector)
                   << ", rms " << r.error.rms_lsb());
     REQUIRE(r.error.worst_lsb <= 2.0 + 1e-9);
     REQUIRE(r.error.rms_lsb() < 0.5);
 }
 
-TEST_CASE("exhaustive at 8/8 over alpha_n, alpha_l, beta_n with beta_l = 0", "[exhaustive]") {
-    Bench<Set8> b;
+TEMPLATE_TEST_CASE("exhaustive at 8/8 over alpha_n, alpha_l, beta_n with beta_l = 0",
+                   "[exhaustive]", Seq8, Pipe8) {
+    Bench<TestType> b;
     StreamOptions opt = options(0, "exhaustive 8/8, beta_l = 0");
-    const auto r = b.run(exhaustive_source(Set8::widths, false, 0), opt);
+    const auto r = b.run(exhaustive_source(TestType::widths, false, 0), opt);
     require_clean(r);
     REQUIRE(r.results == (1U << 24));
     INFO("worst " << r.error.worst_lsb << " LSB at " << format_vector(r.error.worst_vector));
     REQUIRE(r.error.worst_lsb <= 2.0 + 1e-9);
 }
 
-TEST_CASE("exhaustive at 8/8 over alpha_n, alpha_l, beta_n with random beta_l", "[exhaustive]") {
-    Bench<Set8> b;
+TEMPLATE_TEST_CASE("exhaustive at 8/8 over alpha_n, alpha_l, beta_n with random beta_l",
+                   "[exhaustive]", Seq8, Pipe8) {
+    Bench<TestType> b;
     const std::uint64_t seed = tb::test_seed(88);
     StreamOptions opt = options(seed, "exhaustive 8/8, random beta_l");
     opt.measure_error = false;
-    const auto r = b.run(exhaustive_source(Set8::widths, true, seed), opt);
+    const auto r = b.run(exhaustive_source(TestType::widths, true, seed), opt);
     require_clean(r);
     REQUIRE(r.results == (1U << 24));
 }
 
 TEMPLATE_TEST_CASE(
     "random vectors under input gaps and back-pressure: each vector one result, in order",
-    "[stall]", Set12, Set8, Set10x14) {
+    "[stall]", Seq12, Seq8, Seq10x14, Pipe12, Pipe8, Pipe10x14) {
     const std::uint64_t seed = tb::test_seed(30);
     const double burst = GENERATE(1.0, 8.0);
     Bench<TestType> b;
@@ -151,17 +159,18 @@ TEMPLATE_TEST_CASE(
     REQUIRE(r.in_gap_clocks > 0);
 }
 
-TEST_CASE("a reset in the middle of a stream leaves no stale result", "[reset]") {
+TEMPLATE_TEST_CASE("a reset in the middle of a stream leaves no stale result", "[reset]", Seq12,
+                   Pipe12) {
     const std::uint64_t seed = tb::test_seed(7);
-    for (std::uint64_t at : {3ULL, 4ULL, 5ULL, 6ULL, 7ULL, 100ULL, 101ULL, 102ULL, 1000ULL}) {
+    for (std::uint64_t at : {2ULL, 3ULL, 4ULL, 5ULL, 6ULL, 7ULL, 100ULL, 101ULL, 102ULL, 1000ULL}) {
         for (double stall : {0.0, 0.5}) {
-            Bench<Set12> b;
+            Bench<TestType> b;
             auto opt = options(
                 seed, "reset at clock " + std::to_string(at) + ", stall " + std::to_string(stall));
             opt.reset_at_clock = at;
             opt.stall_out = stall;
             opt.stall_in = stall / 2;
-            const auto r = b.run(random_source(Set12::widths, 2000, seed), opt);
+            const auto r = b.run(random_source(TestType::widths, 2000, seed), opt);
             CAPTURE(at, stall, r.dropped_by_reset);
             require_clean(r);
             REQUIRE(r.dropped_by_reset > 0);  // something was in flight and is gone
@@ -170,8 +179,10 @@ TEST_CASE("a reset in the middle of a stream leaves no stale result", "[reset]")
     }
 }
 
-TEST_CASE("latency is 6 clocks and the block takes a vector every 3 clocks", "[timing]") {
-    Bench<Set12> b;
+TEMPLATE_TEST_CASE("the documented latency and throughput: seq 6 and 3 clocks, pipe 4 and 1",
+                   "[timing]", Seq12, Pipe12) {
+    using CM = typename TestType::CycleModel;
+    Bench<TestType> b;
     auto& dut = b.dut;
     BlockInputs in;
     in.rst_n = true;
@@ -181,7 +192,7 @@ TEST_CASE("latency is 6 clocks and the block takes a vector every 3 clocks", "[t
     dut.set_inputs(in);
     dut.eval();
     REQUIRE(dut.in_ready());
-    dut.tick();  // accepted on this edge (E0)
+    dut.tick();  // taken in clock 0
     in.in_valid = false;
     dut.set_inputs(in);
     int clocks = 0;
@@ -190,28 +201,42 @@ TEST_CASE("latency is 6 clocks and the block takes a vector every 3 clocks", "[t
         if (dut.out_valid()) break;
         dut.tick();
     }
-    // Taken in clock 0; the loop starts in clock 1.
-    CHECK(clocks + 1 == Fig2CycleModel::kLatency);
+    // The loop starts in clock 1.
+    CHECK(clocks + 1 == CM::kLatency);
     CHECK(dut.dot() == b.golden.dot(in.vector));
 
-    // Back to back: in_ready high once every 3 clocks.
-    Bench<Set12> c;
+    // Back to back: in_ready high once every kClocksPerResult clocks.
+    Bench<TestType> c;
     in.in_valid = true;
-    int accepted = 0;
     std::vector<int> accept_clocks;
     for (int k = 0; k < 30; ++k) {
         c.dut.set_inputs(in);
         c.dut.eval();
-        if (c.dut.in_ready()) {
-            ++accepted;
-            accept_clocks.push_back(k);
-        }
+        if (c.dut.in_ready()) accept_clocks.push_back(k);
         c.dut.tick();
     }
-    REQUIRE(accept_clocks.size() >= 9);
+    REQUIRE(accept_clocks.size() >= 30 / CM::kClocksPerResult - 1);
     for (std::size_t i = 1; i < accept_clocks.size(); ++i) {
-        REQUIRE(accept_clocks[i] - accept_clocks[i - 1] == Fig2CycleModel::kClocksPerResult);
+        REQUIRE(accept_clocks[i] - accept_clocks[i - 1] == CM::kClocksPerResult);
     }
+}
+
+TEST_CASE("seq and pipe give the same results on the same stream", "[designs]") {
+    Bench<Seq12> s;
+    Bench<Pipe12> p;
+    std::vector<std::int32_t> seq_out, pipe_out;
+    auto so = options(3, "seq");
+    so.stall_out = 0.3;
+    so.on_result = [&](const AngleVector&, std::int32_t d) { seq_out.push_back(d); };
+    auto po = options(4, "pipe");
+    po.stall_in = 0.2;
+    po.on_result = [&](const AngleVector&, std::int32_t d) { pipe_out.push_back(d); };
+    auto vectors = corner_vectors(Seq12::widths);
+    for (const auto& v : random_vectors(Seq12::widths, 50000, 9)) vectors.push_back(v);
+    require_clean(s.run(from_list(vectors), so));
+    require_clean(p.run(from_list(vectors), po));
+    REQUIRE(seq_out.size() == vectors.size());
+    REQUIRE(seq_out == pipe_out);
 }
 
 // The checkers themselves: a block that corrupts, duplicates or drops
@@ -238,31 +263,31 @@ struct FaultyDut : Inner {
 }  // namespace
 
 TEST_CASE("the scoreboard and protocol checks catch a faulty block", "[checker]") {
-    using Dut = FaultyDut<Fig2Dut<Set12::Model>>;
-    const GoldenModel golden(Set12::widths);
+    using Dut = FaultyDut<Fig2Dut<Seq12::Model>>;
+    const GoldenModel golden(Seq12::widths);
     {
-        Dut dut(Set12::widths, false);
+        Dut dut(Seq12::widths, false);
         dut.fault = Dut::Fault::flip_bit;
         const auto r = run_stream(dut, static_cast<NoCycleModel*>(nullptr), golden,
-                                  random_source(Set12::widths, 100, 1), StreamOptions{});
+                                  random_source(Seq12::widths, 100, 1), StreamOptions{});
         CHECK(r.mismatches > 0);
         CHECK_FALSE(r.passed());
     }
     {
-        Dut dut(Set12::widths, false);
+        Dut dut(Seq12::widths, false);
         dut.fault = Dut::Fault::change_while_stalled;
         StreamOptions o;
         o.stall_out = 0.5;
         const auto r = run_stream(dut, static_cast<NoCycleModel*>(nullptr), golden,
-                                  random_source(Set12::widths, 100, 1), o);
+                                  random_source(Seq12::widths, 100, 1), o);
         CHECK(r.protocol_errors > 0);
         CHECK_FALSE(r.passed());
     }
     {
-        Dut dut(Set12::widths, false);
+        Dut dut(Seq12::widths, false);
         dut.fault = Dut::Fault::drop_valid;
         const auto r = run_stream(dut, static_cast<NoCycleModel*>(nullptr), golden,
-                                  random_source(Set12::widths, 100, 1), StreamOptions{});
+                                  random_source(Seq12::widths, 100, 1), StreamOptions{});
         CHECK(r.lost + r.mismatches > 0);
         CHECK_FALSE(r.passed());
     }
@@ -270,10 +295,10 @@ TEST_CASE("the scoreboard and protocol checks catch a faulty block", "[checker]"
         // The cycle model notices a register that is not where it should be.
         GoldenModel other(Widths{12, 12});
         Fig2CycleModel model(other);
-        Fig2Dut<Set12::Model> dut(Set12::widths, false);
+        Fig2Dut<Seq12::Model> dut(Seq12::widths, false);
         model.step(BlockInputs{true, true, {1, 2, 3, 4}, true});  // one clock ahead
         const auto r =
-            run_stream(dut, &model, golden, random_source(Set12::widths, 10, 1), StreamOptions{});
+            run_stream(dut, &model, golden, random_source(Seq12::widths, 10, 1), StreamOptions{});
         CHECK(r.cycle_mismatches > 0);
     }
 }
