@@ -170,6 +170,17 @@ if(BUILD_TESTING)
   add_dependencies(test_waveform polardot-sim polardot-sim-sc)
   catch_discover_tests(test_waveform TEST_PREFIX "wave: ")
 
+  # Icarus Verilog: the second simulator, on the same RTL files.
+  find_program(IVERILOG iverilog REQUIRED)
+  find_program(VVP vvp REQUIRED)
+  add_executable(test_icarus tb/test_icarus.cpp)
+  target_link_libraries(test_icarus PRIVATE polardot_sim polardot_catch_main polardot_warnings)
+  target_compile_definitions(test_icarus PRIVATE
+      POLARDOT_IVERILOG="${IVERILOG}" POLARDOT_VVP="${VVP}"
+      POLARDOT_RTL_DIR="${POLARDOT_RTL_DIR}"
+      POLARDOT_ICARUS_TB="${CMAKE_SOURCE_DIR}/tb/icarus/tb_polardot.v")
+  catch_discover_tests(test_icarus TEST_PREFIX "icarus: " PROPERTIES TIMEOUT 600)
+
   # TLM-2.0 targets; the cycle-accurate one runs the C++ Verilated build.
   add_executable(test_tlm tb/test_tlm.cpp)
   target_link_libraries(test_tlm PRIVATE polardot_sim polardot_vmodels polardot_warnings)

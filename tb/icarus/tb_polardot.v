@@ -1,0 +1,150 @@
+`timescale 1ns / 1ns
+`default_nettype none
+// tb_polardot: an Icarus Verilog testbench (no C++) for polardot_fig2 or
+// polardot_pipe.  It reads the vectors with $readmemh, drives them with
+// valid/ready under random input gaps and output back-pressure, checks that
+// no output is X or Z after reset and that a stalled output holds, and
+// writes every result to a file for the C++ side to compare.
+//
+// Parameters (set with iverilog -P)
+//   DESIGN     0: polardot_fig2, 1: polardot_pipe
+//   ANGLE_W    angle code width
+//   COS_W      cosine width
+//   PROM_FILE  absolute path of PROM1's table
+//   MAX_N      capacity of the vector memory
+//
+// Plusargs (set with vvp)
+//   +vectors=FILE   one hex word per vector: {alpha_n, beta_n, alpha_l, beta_l}
+//   +results=FILE   written: one signed decimal dot_code per line, in order
+//   +n=N            number of vectors
+//   +seed=S         seed of $random for the stall patterns
+//   +stall_in=P     percent of clocks the driver holds a vector back
+//   +stall_out=P    percent of clocks out_ready is low
+module tb_polardot;
+  parameter integer DESIGN = 0;
+  parameter integer ANGLE_W = 12;
+  parameter integer COS_W = 12;
+  parameter PROM_FILE = "";
+  parameter integer MAX_N = 1 << 20;
+
+  reg clk = 1'b0;
+  reg rst_n = 1'b0;
+  reg in_valid = 1'b0;
+  reg out_ready = 1'b0;
+  reg [ANGLE_W-1:0] alpha_n = 0, beta_n = 0, alpha_l = 0, beta_l = 0;
+  wire in_ready, out_valid;
+  wire signed [COS_W+1:0] dot;
+
+  always #5 clk = ~clk;
+
+  generate
+    if (DESIGN == 0) begin : g_seq
+      polardot_fig2 #(
+          .ANGLE_W(ANGLE_W),
+          .COS_W(COS_W),
+          .PROM_FILE(PROM_FILE)
+      ) u_dut (
+          .clk_i(clk),
+          .rst_ni(rst_n),
+          .in_valid_i(in_valid),
+          .in_ready_o(in_ready),
+          .alpha_n_i(alpha_n),
+          .beta_n_i(beta_n),
+          .alpha_l_i(alpha_l),
+          .beta_l_i(beta_l),
+          .out_valid_o(out_valid),
+          .out_ready_i(out_ready),
+          .dot_o(dot)
+      );
+    end else begin : g_pipe
+      polardot_pipe #(
+          .ANGLE_W(ANGLE_W),
+          .COS_W(COS_W),
+          .PROM_FILE(PROM_FILE)
+      ) u_dut (
+          .clk_i(clk),
+          .rst_ni(rst_n),
+          .in_valid_i(in_valid),
+          .in_ready_o(in_ready),
+          .alpha_n_i(alpha_n),
+          .beta_n_i(beta_n),
+          .alpha_l_i(alpha_l),
+          .beta_l_i(beta_l),
+          .out_valid_o(out_valid),
+          .out_ready_i(out_ready),
+          .dot_o(dot)
+      );
+    end
+  endgenerate
+
+  reg [4*ANGLE_W-1:0] vectors[0:MAX_N-1];
+  reg [8*512-1:0] vectors_file, results_file;
+  integer n, seed, stall_in, stall_out, fd;
+  integer sent = 0, received = 0, clocks = 0, xz_clocks = 0, held_errors = 0;
+  reg last_held = 1'b0;
+  reg signed [COS_W+1:0] last_dot = 0;
+
+  function automatic chance(input integer percent);
+    begin
+      chance = ($unsigned($random(seed)) % 100) < percent;
+    end
+  endfunction
+
+  initial begin
+    if (!$value$plusargs("vectors=%s", vectors_file)) $fatal(1, "tb_polardot: +vectors=FILE missing");
+    if (!$value$plusargs("results=%s", results_file)) $fatal(1, "tb_polardot: +results=FILE missing");
+    if (!$value$plusargs("n=%d", n)) $fatal(1, "tb_polardot: +n=N missing");
+    if (n > MAX_N) $fatal(1, "tb_polardot: n > MAX_N");
+    if (!$value$plusargs("seed=%d", seed)) seed = 1;
+    if (!$value$plusargs("stall_in=%d", stall_in)) stall_in = 0;
+    if (!$value$plusargs("stall_out=%d", stall_out)) stall_out = 0;
+    $readmemh(vectors_file, vectors, 0, n - 1);
+    fd = $fopen(results_file, "w");
+    if (fd == 0) $fatal(1, "tb_polardot: cannot write results");
+    repeat (2) @(posedge clk);
+    rst_n <= 1'b1;
+  end
+
+  // Driver: valid never waits for ready and stays up until taken.
+  always @(posedge clk) begin
+    if (rst_n) begin
+      if (in_valid && in_ready) sent = sent + 1;
+      if (!(in_valid && !in_ready)) begin
+        if (sent < n && !chance(stall_in)) begin
+          {alpha_n, beta_n, alpha_l, beta_l} <= vectors[sent];
+          in_valid <= 1'b1;
+        end else begin
+          in_valid <= 1'b0;
+        end
+      end
+    end
+  end
+
+  // Monitor: results, hold-while-stalled, X/Z after reset.
+  always @(posedge clk) begin
+    if (rst_n) begin
+      clocks = clocks + 1;
+      if (^{in_ready, out_valid, dot} === 1'bx) xz_clocks = xz_clocks + 1;
+      if (last_held && (!out_valid || dot !== last_dot)) held_errors = held_errors + 1;
+      if (out_valid && out_ready) begin
+        $fwrite(fd, "%0d\n", dot);
+        received = received + 1;
+      end
+      last_held = out_valid && !out_ready;
+      last_dot = dot;
+      out_ready <= !chance(stall_out);
+      if (received == n) begin
+        $fclose(fd);
+        $display("tb_polardot: design %0d, %0d vectors, %0d results, %0d clocks, %0d x/z, %0d hold errors",
+                 DESIGN, sent, received, clocks, xz_clocks, held_errors);
+        $finish;
+      end
+      if (clocks > 20 * n + 1000) begin
+        $display("tb_polardot: TIMEOUT after %0d clocks, %0d of %0d results", clocks, received, n);
+        $fclose(fd);
+        $finish;
+      end
+    end
+  end
+endmodule
+`default_nettype wire

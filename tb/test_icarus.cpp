@@ -1,0 +1,132 @@
+// Icarus Verilog as a second simulator: the Verilog testbench
+// tb/icarus/tb_polardot.v drives each design (same RTL files, untouched)
+// with gaps and back-pressure; every result must equal the golden model,
+// and no output may be X or Z after reset.
+#include <catch2/catch.hpp>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "polardot/golden.hpp"
+#include "polardot/sim/scoreboard.hpp"
+#include "polardot/sim/stimulus.hpp"
+#include "tb_common.hpp"
+
+using namespace polardot;
+
+namespace {
+
+std::string slurp(const std::string& path) {
+    std::ifstream in(path);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+int sh(const std::string& cmd) {
+    const int raw = std::system(cmd.c_str());
+    return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+}
+
+struct Run {
+    std::string log;
+    std::vector<std::int32_t> results;
+};
+
+// Compile the testbench for one design and run it on the vectors.
+Run run_icarus(int design, const std::vector<AngleVector>& vectors, std::uint64_t seed,
+               int stall_in, int stall_out) {
+    char tmpl[] = "/tmp/polardot-icarus-XXXXXX";
+    const std::string dir = ::mkdtemp(tmpl);
+    const std::string rtl = POLARDOT_RTL_DIR;
+    {
+        std::ofstream hex(dir + "/vectors.hex");
+        char word[32];
+        for (const auto& v : vectors) {
+            const unsigned long long w = (static_cast<unsigned long long>(v.alpha_n) << 36) |
+                                         (static_cast<unsigned long long>(v.beta_n) << 24) |
+                                         (static_cast<unsigned long long>(v.alpha_l) << 12) |
+                                         v.beta_l;
+            std::snprintf(word, sizeof word, "%012llx\n", w);
+            hex << word;
+        }
+    }
+    const std::string compile =
+        std::string(POLARDOT_IVERILOG) + " -g2005 -o '" + dir +
+        "/tb.vvp' -Ptb_polardot.DESIGN=" + std::to_string(design) + " '-Ptb_polardot.PROM_FILE=\"" +
+        rtl + "/prom/polardot_cos_a12_c12.hex\"' " + rtl + "/polardot_rom.v " + rtl +
+        "/polardot_cos.v " + rtl + "/polardot_combine.v " + rtl + "/polardot_fig2.v " + rtl +
+        "/polardot_pipe.v " + POLARDOT_ICARUS_TB + " > '" + dir + "/compile.log' 2>&1";
+    Run r;
+    if (sh(compile) != 0) {
+        r.log = "iverilog failed:\n" + slurp(dir + "/compile.log");
+        sh("rm -rf '" + dir + "'");
+        return r;
+    }
+    const std::string simulate =
+        std::string(POLARDOT_VVP) + " -n '" + dir + "/tb.vvp' +vectors=" + dir +
+        "/vectors.hex +results=" + dir + "/results.txt +n=" + std::to_string(vectors.size()) +
+        " +seed=" + std::to_string(seed) + " +stall_in=" + std::to_string(stall_in) +
+        " +stall_out=" + std::to_string(stall_out) + " > '" + dir + "/run.log' 2>&1";
+    sh(simulate);
+    r.log = slurp(dir + "/run.log");
+    std::ifstream res(dir + "/results.txt");
+    std::string line;
+    while (std::getline(res, line)) r.results.push_back(std::stoi(line));
+    sh("rm -rf '" + dir + "'");
+    return r;
+}
+
+}  // namespace
+
+namespace {
+void check_design(int design) {
+    const Widths w{12, 12};
+    const GoldenModel golden(w);
+    const std::uint64_t seed = tb::test_seed(2024);
+    auto vectors = sim::corner_vectors(w);
+    for (const auto& v : sim::random_vectors(w, 100000, seed)) vectors.push_back(v);
+    {
+        CAPTURE(design, seed);
+        const Run r = run_icarus(design, vectors, seed, 20, 35);
+        INFO(r.log);
+        const std::regex summary(
+            R"(tb_polardot: design \d+, (\d+) vectors, (\d+) results, (\d+) clocks, (\d+) x/z, (\d+) hold errors)");
+        std::smatch m;
+        REQUIRE(std::regex_search(r.log, m, summary));
+        CHECK(std::stoul(m[1]) == vectors.size());
+        CHECK(std::stoul(m[2]) == vectors.size());
+        CHECK(std::stoul(m[4]) == 0);  // no X or Z on any output after reset
+        CHECK(std::stoul(m[5]) == 0);  // a stalled output held still
+        REQUIRE(r.results.size() == vectors.size());
+        std::size_t mismatches = 0;
+        for (std::size_t i = 0; i < vectors.size(); ++i) {
+            if (r.results[i] != golden.dot(vectors[i]) && mismatches++ < 5) {
+                UNSCOPED_INFO("vector #" << i << " " << sim::format_vector(vectors[i])
+                                         << ": icarus " << r.results[i] << ", golden "
+                                         << golden.dot(vectors[i]));
+            }
+        }
+        CHECK(mismatches == 0);
+        const double clocks = std::stod(m[3]);
+        // seq: 3 clocks a result at best, pipe: 1; stalls only add.
+        CHECK(clocks >= (design == 0 ? 3.0 : 1.0) * static_cast<double>(vectors.size()));
+    }
+}
+}  // namespace
+
+TEST_CASE("Icarus: seq (Fig. 2) agrees with the golden model under stalls, no X or Z") {
+    check_design(0);
+}
+
+TEST_CASE("Icarus: pipe agrees with the golden model under stalls, no X or Z") {
+    check_design(1);
+}
