@@ -153,6 +153,17 @@ if(BUILD_TESTING)
   add_dependencies(test_cli polardot-sim polardot-sim-sc polardot-prom)
   catch_discover_tests(test_cli TEST_PREFIX "cli: ")
 
+  add_test(NAME sim.pipe_10e6_random_one_clock_per_result
+           COMMAND polardot-sim --design pipe --random 1000000 --seed 1)
+  set_tests_properties(sim.pipe_10e6_random_one_clock_per_result PROPERTIES
+                       PASS_REGULAR_EXPRESSION "clocks per result   1.00.*PASS: 1000000 results, 0 mismatches")
+  add_test(NAME sim.seq_corners_and_10e5_random_three_clocks_per_result
+           COMMAND polardot-sim --corners --random 100000 --seed 1)
+  set_tests_properties(sim.seq_corners_and_10e5_random_three_clocks_per_result PROPERTIES
+                       PASS_REGULAR_EXPRESSION "clocks per result   3.00.*PASS: 100760 results, 0 mismatches")
+  add_test(NAME sc.pipe_random_under_stalls
+           COMMAND polardot-sim-sc --design pipe --corners --random 100000 --seed 13
+                   --stall-in 0.3 --stall-out 0.4 --burst 3)
   add_test(NAME sc.random_and_corners_under_stalls
            COMMAND polardot-sim-sc --corners --random 100000 --seed 11
                    --stall-in 0.3 --stall-out 0.4 --burst 3)
@@ -194,9 +205,9 @@ if(BUILD_TESTING)
 
   add_test(NAME lint.verilator_wall
            COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/lint.sh)
-  add_test(NAME synth.fig2_ice40
+  add_test(NAME synth.ice40_fig2_and_pipe
            COMMAND bash ${CMAKE_SOURCE_DIR}/synth/synth.sh --check
                    --out ${CMAKE_BINARY_DIR}/synth)
-  set_tests_properties(synth.fig2_ice40
+  set_tests_properties(synth.ice40_fig2_and_pipe
                        PROPERTIES TIMEOUT 600)
 endif()

@@ -21,6 +21,8 @@ for set in 12:12 8:8 10:14; do
   params=(-GANGLE_W="$a" -GCOS_W="$c")
   lint "polardot_fig2    ANGLE_W=$a COS_W=$c" "${common[@]}" "$rtl/polardot_fig2.v" \
        --top-module polardot_fig2 "${params[@]}" -GPROM_FILE="\"$prom\""
+  lint "polardot_pipe    ANGLE_W=$a COS_W=$c" "${common[@]}" "$rtl/polardot_pipe.v" \
+       --top-module polardot_pipe "${params[@]}" -GPROM_FILE="\"$prom\""
   lint "polardot_cos     ANGLE_W=$a COS_W=$c" "${common[@]}" --top-module polardot_cos \
        "${params[@]}" -GPROM_FILE="\"$prom\""
   lint "polardot_combine COS_W=$c" "${common[@]}" --top-module polardot_combine -GCOS_W="$c"

@@ -90,7 +90,7 @@ TEST_CASE("polardot-sim: --help names every option") {
     CHECK(r.status == 0);
     for (const char* opt :
          {"--input", "--units", "--random", "--seed", "--output", "--vcd", "--stall-in",
-          "--stall-out", "--corners", "--trace-from", "--trace-to"}) {
+          "--stall-out", "--corners", "--trace-from", "--trace-to", "--fst", "--burst"}) {
         CAPTURE(opt);
         CHECK(r.out.find(opt) != std::string::npos);
     }
@@ -254,4 +254,21 @@ TEST_CASE("polardot-sim-sc: bad input is refused before elaboration") {
     const Run r = run(t, "'" + input + "'", "", POLARDOT_SIM_SC_EXE);
     CHECK(r.status == 2);
     CHECK(r.err.find("in.csv:1: expected 4 fields") != std::string::npos);
+}
+
+TEST_CASE("polardot-sim: --design seq and --design pipe write the same CSV") {
+    TempDir t;
+    const std::string input =
+        t.write("in.csv", "# degrees\n90,0,45,0\n10,20,30,40\n-5,370,0.5,-0.5\n");
+    const std::string a = t.path("seq.csv");
+    const std::string b = t.path("pipe.csv");
+    const std::string args =
+        " --units deg --corners --random 4000 --seed 8 --stall-out 0.25 '" + input + "' -o ";
+    REQUIRE(run(t, "--design seq" + args + "'" + a + "'").status == 0);
+    const Run r = run(t, "--design pipe" + args + "'" + b + "'");
+    REQUIRE(r.status == 0);
+    CHECK(r.err.find("design pipe (one result per clock") != std::string::npos);
+    REQUIRE(read_file(a).size() > 4000 * 10);
+    CHECK(read_file(a) == read_file(b));
+    CHECK(run(t, "--design fast --random 3").status == 2);
 }
