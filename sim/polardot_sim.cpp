@@ -27,17 +27,9 @@ int run(const polardot::sim::SimOptions& o, std::vector<polardot::AngleVector> v
     typename Design::CycleModel cycle_model(golden);
     sim::BlockDut<Model, Design, Trace> dut(kWidths, o.tracing());
     if (o.tracing()) {
-        sim::TraceWindow window;
-        window.from_clock = o.trace_from;
-        if (o.trace_to) window.to_clock = *o.trace_to;
-        dut.harness().open_trace(files.trace_temp(), window);
+        dut.harness().open_trace(files.trace_temp(), sim::trace_window(o));
     }
-    sim::StreamOptions so;
-    so.stall_in = o.stall_in;
-    so.stall_out = o.stall_out;
-    so.mean_burst = o.burst;
-    so.seed = o.seed;
-    so.context = "seed " + std::to_string(o.seed);
+    sim::StreamOptions so = sim::stream_options(o);
     files.attach(so, kWidths.cos_w);
     const auto report =
         sim::run_stream(dut, &cycle_model, golden, sim::from_list(std::move(vectors)), so);

@@ -25,22 +25,14 @@ int run(const polardot::sim::SimOptions& o, std::vector<polardot::AngleVector> v
     using namespace polardot;
     Verilated::traceEverOn(o.tracing());
     const GoldenModel golden(kWidths);
-    sim::StreamOptions so;
-    so.stall_in = o.stall_in;
-    so.stall_out = o.stall_out;
-    so.mean_burst = o.burst;
-    so.seed = o.seed;
-    so.context = "seed " + std::to_string(o.seed);
+    sim::StreamOptions so = sim::stream_options(o);
     files.attach(so, kWidths.cos_w);
     typename Design::CycleModel cycle_model(golden);
     sim::ScBench<Model, Design, Trace> bench("bench", golden, sim::from_list(std::move(vectors)),
                                              so, &cycle_model);
     sc_core::sc_start(sc_core::SC_ZERO_TIME);  // complete elaboration
     if (o.tracing()) {
-        sim::TraceWindow window;
-        window.from_clock = o.trace_from;
-        if (o.trace_to) window.to_clock = *o.trace_to;
-        bench.trace_to(files.trace_temp(), window);
+        bench.trace_to(files.trace_temp(), sim::trace_window(o));
     }
     const auto t0 = std::chrono::steady_clock::now();
     sc_core::sc_start();

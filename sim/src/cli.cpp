@@ -100,6 +100,23 @@ std::vector<AngleVector> gather_vectors(const SimOptions& o, const Widths& width
     return vectors;
 }
 
+StreamOptions stream_options(const SimOptions& o) {
+    StreamOptions so;
+    so.stall_in = o.stall_in;
+    so.stall_out = o.stall_out;
+    so.mean_burst = o.burst;
+    so.seed = o.seed;
+    so.context = "seed " + std::to_string(o.seed);
+    return so;
+}
+
+TraceWindow trace_window(const SimOptions& o) {
+    TraceWindow w;
+    w.from_clock = o.trace_from;
+    if (o.trace_to) w.to_clock = *o.trace_to;
+    return w;
+}
+
 RunOutputs::RunOutputs(const SimOptions& o) : trace_path_(o.trace_path()) {
     if (!o.output.empty()) csv_ = std::make_unique<OutputFile>(o.output);
     if (!trace_path_.empty()) {

@@ -13,6 +13,7 @@
 #include "polardot/golden.hpp"
 #include "polardot/output_file.hpp"
 #include "polardot/sim/stream.hpp"
+#include "polardot/sim/trace_window.hpp"
 
 namespace polardot::sim {
 
@@ -44,6 +45,10 @@ std::string check_sim_options(const SimOptions& o);
 // Every vector of the run (input file, corners, random), read before any
 // simulation; throws InputError on bad input.
 std::vector<AngleVector> gather_vectors(const SimOptions& o, const Widths& widths);
+
+// The stall patterns, seed and failure context of a run, and its trace window.
+StreamOptions stream_options(const SimOptions& o);
+TraceWindow trace_window(const SimOptions& o);
 
 // The files a run writes: the result CSV and the waveform, each under a
 // temporary name until commit() renames it into place.

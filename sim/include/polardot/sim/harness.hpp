@@ -23,12 +23,9 @@
 #include <stdexcept>
 #include <string>
 
-namespace polardot::sim {
+#include "polardot/sim/trace_window.hpp"
 
-struct TraceWindow {
-    std::uint64_t from_clock = 0;
-    std::uint64_t to_clock = std::numeric_limits<std::uint64_t>::max();  // exclusive
-};
+namespace polardot::sim {
 
 #if POLARDOT_TRACE
 using VcdTrace = VerilatedVcdC;
