@@ -161,6 +161,14 @@ if(BUILD_TESTING)
            COMMAND polardot-sim --corners --random 100000 --seed 1)
   set_tests_properties(sim.seq_corners_and_10e5_random_three_clocks_per_result PROPERTIES
                        PASS_REGULAR_EXPRESSION "clocks per result   3.00.*PASS: 100760 results, 0 mismatches")
+  # Soak: 10^6 vectors per design under bursty stalls (make soak runs 10^7).
+  foreach(design IN ITEMS seq pipe)
+    add_test(NAME soak.${design}_10e6_under_stalls
+             COMMAND polardot-sim --design ${design} --random 1000000 --seed 6
+                     --stall-in 0.3 --stall-out 0.4 --burst 4)
+    set_tests_properties(soak.${design}_10e6_under_stalls PROPERTIES
+                         PASS_REGULAR_EXPRESSION "PASS: 1000000 results, 0 mismatches")
+  endforeach()
   add_test(NAME sc.pipe_random_under_stalls
            COMMAND polardot-sim-sc --design pipe --corners --random 100000 --seed 13
                    --stall-in 0.3 --stall-out 0.4 --burst 3)
@@ -171,6 +179,16 @@ if(BUILD_TESTING)
            COMMAND polardot-sim-sc --random 100000 --seed 12)
   set_tests_properties(sc.random_no_stalls_3_clocks_per_result PROPERTIES
                        PASS_REGULAR_EXPRESSION "clocks per result   3.00.*PASS: 100000 results, 0 mismatches")
+
+  add_executable(test_hostile tb/test_hostile.cpp)
+  target_link_libraries(test_hostile PRIVATE polardot_catch_main polardot_warnings)
+  target_compile_definitions(test_hostile PRIVATE
+      POLARDOT_SIM_EXE="$<TARGET_FILE:polardot-sim>"
+      POLARDOT_SIM_SC_EXE="$<TARGET_FILE:polardot-sim-sc>"
+      POLARDOT_PROM_EXE="$<TARGET_FILE:polardot-prom>"
+      POLARDOT_RELIABILITY_DOC="${CMAKE_SOURCE_DIR}/docs/reliability.md")
+  add_dependencies(test_hostile polardot-sim polardot-sim-sc polardot-prom)
+  catch_discover_tests(test_hostile TEST_PREFIX "hostile: ")
 
   add_executable(test_waveform tb/test_waveform.cpp)
   target_link_libraries(test_waveform PRIVATE polardot_sim polardot_catch_main polardot_warnings)
@@ -205,6 +223,8 @@ if(BUILD_TESTING)
 
   add_test(NAME lint.verilator_wall
            COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/lint.sh)
+  add_test(NAME lint.clang_tidy COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/clang-tidy.sh ${CMAKE_BINARY_DIR})
+  set_tests_properties(lint.clang_tidy PROPERTIES TIMEOUT 900)
   add_test(NAME synth.ice40_fig2_and_pipe
            COMMAND bash ${CMAKE_SOURCE_DIR}/synth/synth.sh --check
                    --out ${CMAKE_BINARY_DIR}/synth)

@@ -7,12 +7,13 @@ PROM    := $(BUILD)/polardot-prom
 SEED    ?= 1
 RANDOM_VECTORS ?= 100000
 
-.PHONY: help deps configure build test sim sim-sc wave wave-fst wave-png prom lint synth clean
+.PHONY: help deps configure build test soak sim sim-sc wave wave-fst wave-png prom lint synth clean
 
 help:
 	@echo "polardot make targets:"
 	@echo "  make sim     corner cases + $(RANDOM_VECTORS) seeded random vectors through the Fig. 2"
 	@echo "               block, checked bit for bit; summary; VCD of the first 100 clocks"
+	@echo "  make soak    10^7 vectors through each design under bursty stalls (SOAK_VECTORS=...)"
 	@echo "  make sim-sc  the same stream through the SystemC bench (sc_clock, driver and monitor threads)"
 	@echo "  make test    build and run every test (CTest: Catch2, SystemC, lint, synthesis check)"
 	@echo "  make wave    short stream with stalls traced to $(BUILD)/wave.vcd, opened in GTKWave"
@@ -49,6 +50,14 @@ sim-sc: build
 	$(BUILD)/polardot-sim-sc --corners --random $(RANDOM_VECTORS) --seed $(SEED) \
 	  --stall-in 0.2 --stall-out 0.3 --vcd $(BUILD)/sim-sc.vcd --trace-to 100
 	@echo "waveform of the first 100 clocks: $(BUILD)/sim-sc.vcd  (gtkwave $(BUILD)/sim-sc.vcd)"
+
+SOAK_VECTORS ?= 10000000
+soak: build
+	@for d in seq pipe; do \
+	  echo "soak: $$d, $(SOAK_VECTORS) vectors, 30% input gaps, 40% output stalls in bursts of 4"; \
+	  $(SIM) --design $$d --random $(SOAK_VECTORS) --seed $(SEED) \
+	    --stall-in 0.3 --stall-out 0.4 --burst 4 || exit 1; \
+	done
 
 wave: build
 	@bash scripts/wave.sh $(BUILD) vcd

@@ -11,7 +11,11 @@
 struct Initiator : sc_core::sc_module {
     tlm_utils::simple_initiator_socket<Initiator> socket{"socket"};
     SC_HAS_PROCESS(Initiator);
-    explicit Initiator(sc_core::sc_module_name n) : sc_module(n) { SC_THREAD(run); }
+    // sc_module_name goes by value: SystemC's naming relies on the copy.
+    explicit Initiator(sc_core::sc_module_name n)  // NOLINT(performance-unnecessary-value-param)
+        : sc_module(n) {
+        SC_THREAD(run);
+    }
 
     void run() {
         // --- the README's lines ---

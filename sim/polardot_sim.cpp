@@ -31,8 +31,8 @@ int run(const polardot::sim::SimOptions& o, std::vector<polardot::AngleVector> v
     }
     sim::StreamOptions so = sim::stream_options(o);
     files.attach(so, kWidths.cos_w);
-    const auto report =
-        sim::run_stream(dut, &cycle_model, golden, sim::from_list(std::move(vectors)), so);
+    const auto report = sim::run_stream(dut, &cycle_model, golden,
+                                        sim::vector_source(o, kWidths, std::move(vectors)), so);
     dut.harness().close_trace();
     files.commit();
     sim::print_summary(std::cerr, "polardot-sim", Design::kTitle, kWidths, report);

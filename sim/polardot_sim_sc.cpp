@@ -28,8 +28,8 @@ int run(const polardot::sim::SimOptions& o, std::vector<polardot::AngleVector> v
     sim::StreamOptions so = sim::stream_options(o);
     files.attach(so, kWidths.cos_w);
     typename Design::CycleModel cycle_model(golden);
-    sim::ScBench<Model, Design, Trace> bench("bench", golden, sim::from_list(std::move(vectors)),
-                                             so, &cycle_model);
+    sim::ScBench<Model, Design, Trace> bench(
+        "bench", golden, sim::vector_source(o, kWidths, std::move(vectors)), so, &cycle_model);
     sc_core::sc_start(sc_core::SC_ZERO_TIME);  // complete elaboration
     if (o.tracing()) {
         bench.trace_to(files.trace_temp(), sim::trace_window(o));

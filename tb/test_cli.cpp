@@ -179,8 +179,13 @@ TEST_CASE("polardot-sim: bad input names line and field, exits 2, runs nothing, 
     for (const Case& c : cases) {
         CAPTURE(c.input);
         const std::string input = t.write("in.csv", c.input);
-        const Run r =
-            run(t, std::string("--units ") + c.units + " '" + input + "' -o '" + out + "'");
+        const Run r = run(t, std::string("--units ")
+                                 .append(c.units)
+                                 .append(" '")
+                                 .append(input)
+                                 .append("' -o '")
+                                 .append(out)
+                                 .append("'"));
         CHECK(r.status == 2);
         CHECK(r.err.find(c.message) != std::string::npos);
         CHECK(r.err.find("PASS") == std::string::npos);  // no simulation ran
@@ -244,7 +249,7 @@ TEST_CASE("polardot-sim-sc: the SystemC bench gives the same CSV as the C++ benc
     CHECK(r.err.find("polardot-sim-sc: design seq (Fig. 2, one PROM), SystemC") !=
           std::string::npos);
     CHECK(r.err.find("0 (cycle model)") != std::string::npos);
-    REQUIRE(read_file(cpp).size() > 3000 * 10);
+    REQUIRE(read_file(cpp).size() > std::size_t{3000} * 10);
     CHECK(read_file(cpp) == read_file(sc));
 }
 
@@ -268,7 +273,7 @@ TEST_CASE("polardot-sim: --design seq and --design pipe write the same CSV") {
     const Run r = run(t, "--design pipe" + args + "'" + b + "'");
     REQUIRE(r.status == 0);
     CHECK(r.err.find("design pipe (one result per clock") != std::string::npos);
-    REQUIRE(read_file(a).size() > 4000 * 10);
+    REQUIRE(read_file(a).size() > std::size_t{4000} * 10);
     CHECK(read_file(a) == read_file(b));
     CHECK(run(t, "--design fast --random 3").status == 2);
 }

@@ -135,7 +135,7 @@ TEST_CASE("golden: steps agree with dot() and with the formula, step by step") {
             REQUIRE(s.s == s.g1 + s.g2);
             REQUIRE(s.i == s.c + w.one());
             REQUIRE(s.p == s.s * s.i);
-            REQUIRE(s.d == s.p - s.g2 * 2 * w.one());
+            REQUIRE(s.d == s.p - std::int64_t{s.g2} * 2 * w.one());
             // floor(D / 2^(C+1) + 1/2) computed independently in long double.
             const long double x = static_cast<long double>(s.d) / (2.0L * w.one()) + 0.5L;
             REQUIRE(s.dot == static_cast<std::int32_t>(std::floor(x)));

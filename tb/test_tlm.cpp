@@ -7,9 +7,9 @@
 #include "polardot/sim/fig2_models.hpp"
 
 // SystemC and TLM-2.0.
+#include <tlm_utils/simple_initiator_socket.h>
 #include <systemc>
 #include <tlm>
-#include <tlm_utils/simple_initiator_socket.h>
 
 #include <iostream>
 #include <string>
@@ -34,7 +34,11 @@ struct Initiator : sc_core::sc_module {
     std::uint64_t transactions = 0;
 
     SC_HAS_PROCESS(Initiator);
-    explicit Initiator(sc_core::sc_module_name n) : sc_module(n) { SC_THREAD(run); }
+    // sc_module_name goes by value: SystemC's naming relies on the copy.
+    explicit Initiator(sc_core::sc_module_name n)  // NOLINT(performance-unnecessary-value-param)
+        : sc_module(n) {
+        SC_THREAD(run);
+    }
 
     void check(bool ok, const std::string& what) {
         if (ok) {
@@ -92,8 +96,8 @@ struct Initiator : sc_core::sc_module {
         }
         check(wrong_results == 0, "results of both targets equal the golden model");
         check(wrong_delays == 0, "both targets annotate the 6-clock latency (60 ns)");
-        check(sc_core::sc_time_stamp() ==
-                  kPeriod * (static_cast<double>(Fig2CycleModel::kLatency) * vectors.size()),
+        check(sc_core::sc_time_stamp() == kPeriod * (static_cast<double>(Fig2CycleModel::kLatency) *
+                                                     static_cast<double>(vectors.size())),
               "time advanced by the annotated delays");
 
         DotTransaction t{1, 2, 3, 4, 0};

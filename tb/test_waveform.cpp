@@ -147,7 +147,11 @@ TEST_CASE("SystemC VCD and FST: paper names, and the results in output order") {
         std::string vcd_path = file;
         if (std::string(format) == "fst") {
             vcd_path = d / "run.vcd";
-            REQUIRE(sh("fst2vcd -f '" + file + "' -o '" + vcd_path + "' >/dev/null 2>&1") == 0);
+            REQUIRE(sh(std::string("fst2vcd -f '")
+                           .append(file)
+                           .append("' -o '")
+                           .append(vcd_path)
+                           .append("' >/dev/null 2>&1")) == 0);
         }
         const VcdReader vcd(vcd_path);
         const std::string top = "bench.dut.polardot_fig2.";

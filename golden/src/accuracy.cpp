@@ -106,6 +106,7 @@ AccuracyResult sweep_saturated(const Widths& widths, unsigned threads) {
         // alpha_l with alpha_n - alpha_l saturated (G1), then with
         // alpha_n + alpha_l saturated (G2) unless already counted.
         std::vector<std::uint32_t> alphas;
+        alphas.reserve(2 * sat.size());
         for (std::uint32_t s : sat) alphas.push_back((an - s) & m);
         for (std::uint32_t s : sat) alphas.push_back((s - an) & m);
         std::sort(alphas.begin(), alphas.end());

@@ -21,7 +21,9 @@ void add_sim_options(CLI::App& app, SimOptions& o) {
     app.add_option("-u,--units", o.units, "unit of the input angles")
         ->check(CLI::IsMember({"code", "deg", "rad"}))
         ->capture_default_str();
-    app.add_option("-r,--random", o.random, "also feed N random vectors");
+    app.add_option("-r,--random", o.random,
+                   "also feed N random vectors (drawn as they are fed: any N, no memory cost)")
+        ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 40));
     app.add_option("-s,--seed", o.seed, "seed of the random vectors and of the stall patterns")
         ->capture_default_str();
     app.add_flag("--corners", o.corners,
@@ -91,13 +93,25 @@ std::vector<AngleVector> gather_vectors(const SimOptions& o, const Widths& width
     if (o.corners) {
         for (const auto& v : corner_vectors(widths)) vectors.push_back(v);
     }
-    if (o.random) {
-        for (const auto& v : random_vectors(widths, o.random, o.seed)) vectors.push_back(v);
-    }
-    if (vectors.empty()) {
+    if (vectors.empty() && o.random == 0) {
         throw InputError(o.input == "-" ? "<stdin>" : o.input, 0, 0, "no vectors to simulate");
     }
     return vectors;
+}
+
+VectorSource vector_source(const SimOptions& o, const Widths& widths,
+                           std::vector<AngleVector> listed) {
+    VectorSource first = from_list(std::move(listed));
+    if (o.random == 0) return first;
+    VectorSource second = random_source(widths, o.random, o.seed);
+    auto in_second = std::make_shared<bool>(false);
+    return [first, second, in_second](AngleVector& v) mutable {
+        if (!*in_second) {
+            if (first(v)) return true;
+            *in_second = true;
+        }
+        return second(v);
+    };
 }
 
 StreamOptions stream_options(const SimOptions& o) {
@@ -120,7 +134,9 @@ TraceWindow trace_window(const SimOptions& o) {
 RunOutputs::RunOutputs(const SimOptions& o) : trace_path_(o.trace_path()) {
     if (!o.output.empty()) csv_ = std::make_unique<OutputFile>(o.output);
     if (!trace_path_.empty()) {
+        check_writable_target(trace_path_);
         trace_temp_ = temporary_name_for(trace_path_);
+        track_temporary(trace_temp_);
         std::ofstream probe(trace_temp_);  // fail now, not after the run
         if (!probe) throw std::runtime_error("cannot write " + trace_path_);
     }
@@ -136,7 +152,10 @@ void RunOutputs::attach(StreamOptions& so, int cos_w) {
 }
 
 RunOutputs::~RunOutputs() {
-    if (!committed_ && !trace_temp_.empty()) std::remove(trace_temp_.c_str());
+    if (!committed_ && !trace_temp_.empty()) {
+        std::remove(trace_temp_.c_str());
+        untrack_temporary(trace_temp_);
+    }
 }
 
 void RunOutputs::commit() {

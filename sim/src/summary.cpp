@@ -31,8 +31,9 @@ void print_summary(std::ostream& out, const std::string& program, const std::str
         << fmt("%.3g", r.error.worst_lsb * lsb) << ") vs double precision, at "
         << format_vector(r.error.worst_vector) << '\n';
     out << "  rms error           " << fmt("%.3f", r.error.rms_lsb()) << " LSB\n";
-    out << "  results per second  " << fmt("%.3g", r.seconds > 0 ? r.results / r.seconds : 0.0)
-        << " (" << fmt("%.3f", r.seconds) << " s)\n";
+    out << "  results per second  "
+        << fmt("%.3g", r.seconds > 0 ? static_cast<double>(r.results) / r.seconds : 0.0) << " ("
+        << fmt("%.3f", r.seconds) << " s)\n";
     for (const auto& f : r.failures) out << "  FAIL " << f << '\n';
     out << (r.passed() ? "PASS" : "FAIL") << ": " << r.results << " results, " << r.mismatches
         << " mismatches\n";

@@ -19,10 +19,24 @@ std::string trim(const std::string& s) {
     return s.substr(b, e - b + 1);
 }
 
+// The field as the message shows it: bytes that do not print are escaped
+// (\xNN), and a long field is cut to its first 40 bytes.
 std::string quoted(const std::string& s) {
     constexpr std::size_t kShown = 40;
-    if (s.size() <= kShown) return "'" + s + "'";
-    return "'" + s.substr(0, kShown) + "...' (" + std::to_string(s.size()) + " characters)";
+    std::string shown;
+    for (std::size_t i = 0; i < s.size() && i < kShown; ++i) {
+        const unsigned char c = static_cast<unsigned char>(s[i]);
+        if (c >= 0x20 && c < 0x7f) {
+            shown += static_cast<char>(c);
+        } else {
+            static const char* const kHex = "0123456789abcdef";
+            shown += "\\x";
+            shown += kHex[c >> 4];
+            shown += kHex[c & 15];
+        }
+    }
+    if (s.size() <= kShown) return "'" + shown + "'";
+    return "'" + shown + "...' (" + std::to_string(s.size()) + " characters)";
 }
 
 }  // namespace

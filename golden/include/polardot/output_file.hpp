@@ -31,9 +31,16 @@ private:
     bool committed_ = false;
 };
 
+// Throws std::runtime_error when path names a directory (a rename onto it
+// would fail only after the work was done).
+void check_writable_target(const std::string& path);
+
 // The temporary name OutputFile would use for path (for other writers, such
 // as a VCD dumper, that open their own file).
 std::string temporary_name_for(const std::string& path);
+// Temporary files to remove if SIGINT or SIGTERM ends the process.
+void track_temporary(const std::string& temp);
+void untrack_temporary(const std::string& temp);
 // Rename temp into place; throws std::runtime_error naming the target.
 void rename_into_place(const std::string& temp, const std::string& path);
 

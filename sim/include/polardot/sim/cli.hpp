@@ -12,6 +12,7 @@
 
 #include "polardot/golden.hpp"
 #include "polardot/output_file.hpp"
+#include "polardot/sim/stimulus.hpp"
 #include "polardot/sim/stream.hpp"
 #include "polardot/sim/trace_window.hpp"
 
@@ -42,9 +43,13 @@ void add_sim_options(CLI::App& app, SimOptions& o);
 // Checks across options after parsing; returns a message, empty when fine.
 std::string check_sim_options(const SimOptions& o);
 
-// Every vector of the run (input file, corners, random), read before any
-// simulation; throws InputError on bad input.
+// The listed vectors of the run (input file, then corners), read before any
+// simulation; throws InputError on bad input or when the run has none.
 std::vector<AngleVector> gather_vectors(const SimOptions& o, const Widths& widths);
+
+// The listed vectors, then --random N vectors drawn as they are fed.
+VectorSource vector_source(const SimOptions& o, const Widths& widths,
+                           std::vector<AngleVector> listed);
 
 // The stall patterns, seed and failure context of a run, and its trace window.
 StreamOptions stream_options(const SimOptions& o);

@@ -11,6 +11,7 @@
 
 #include <systemc>
 
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -218,7 +219,8 @@ private:
 #if POLARDOT_TRACE
     void dumper() {
         const auto ns = [] {
-            return static_cast<std::uint64_t>(sc_core::sc_time_stamp().to_seconds() * 1e9 + 0.5);
+            return static_cast<std::uint64_t>(
+                std::llround(sc_core::sc_time_stamp().to_seconds() * 1e9));
         };
         std::uint64_t clock = 0;
         for (;;) {

@@ -71,8 +71,8 @@ struct NoCycleModel {
 };
 
 template <class Dut, class CycleModel>
-StreamReport run_stream(Dut& dut, CycleModel* model, const GoldenModel& golden, VectorSource source,
-                        const StreamOptions& opt) {
+StreamReport run_stream(Dut& dut, CycleModel* model, const GoldenModel& golden,
+                        const VectorSource& source, const StreamOptions& opt) {
     Scoreboard board(golden, opt.context, opt.measure_error);
     StallPattern in_gaps(opt.stall_in, opt.mean_burst, opt.seed ^ 0x9e3779b97f4a7c15ULL);
     StallPattern out_stalls(opt.stall_out, opt.mean_burst, opt.seed ^ 0xc2b2ae3d27d4eb4fULL);

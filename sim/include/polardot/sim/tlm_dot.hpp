@@ -41,7 +41,9 @@ class DotTargetBase : public sc_core::sc_module {
 public:
     tlm_utils::simple_target_socket<DotTargetBase> socket;
 
-    DotTargetBase(sc_core::sc_module_name name, const Widths& widths, sc_core::sc_time period)
+    // sc_module_name goes by value: SystemC's naming relies on the copy.
+    DotTargetBase(sc_core::sc_module_name name,  // NOLINT(performance-unnecessary-value-param)
+                  const Widths& widths, const sc_core::sc_time& period)
         : sc_module(name), socket("socket"), golden_(widths), period_(period) {
         socket.register_b_transport(this, &DotTargetBase::b_transport);
     }
@@ -105,7 +107,8 @@ protected:
 template <class VModel>
 class RtlDotTarget : public DotTargetBase {
 public:
-    RtlDotTarget(sc_core::sc_module_name name, const Widths& widths, sc_core::sc_time period)
+    RtlDotTarget(sc_core::sc_module_name name,  // NOLINT(performance-unnecessary-value-param)
+                 const Widths& widths, const sc_core::sc_time& period)
         : DotTargetBase(name, widths, period), dut_(widths, false) {}
 
 protected:
