@@ -19,6 +19,22 @@ find_package(Catch2 REQUIRED)
 find_package(Threads REQUIRED)
 
 option(POLARDOT_TRACE "Build the Verilated models with VCD tracing (--trace)" ON)
+option(POLARDOT_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(POLARDOT_FUZZ "Build the libFuzzer targets only (needs clang)" OFF)
+if(POLARDOT_SANITIZE OR POLARDOT_FUZZ)
+  set(POLARDOT_SAN_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined
+                         -fno-omit-frame-pointer -g)
+  if(POLARDOT_FUZZ)
+    list(APPEND POLARDOT_SAN_FLAGS -fsanitize=fuzzer-no-link)
+  endif()
+  add_compile_options(${POLARDOT_SAN_FLAGS})
+  add_link_options(-fsanitize=address,undefined)
+  # Waiver: GTKWave's FST writer, which Verilator compiles into
+  # verilated_fst_c.cpp, stores words at unaligned addresses on purpose
+  # (fstapi.c:858); UBSan's alignment check is off for that file alone.
+  set_source_files_properties(${VERILATOR_ROOT}/include/verilated_fst_c.cpp
+                              PROPERTIES COMPILE_OPTIONS -fno-sanitize=alignment)
+endif()
 
 set(POLARDOT_RTL_DIR ${CMAKE_SOURCE_DIR}/rtl)
 set(POLARDOT_PROM_DIR ${CMAKE_SOURCE_DIR}/rtl/prom)
@@ -51,6 +67,29 @@ target_link_libraries(polardot-prom PRIVATE polardot_golden CLI11::CLI11 polardo
 
 add_executable(polardot-accuracy golden/tools/polardot_accuracy.cpp)
 target_link_libraries(polardot-accuracy PRIVATE polardot_golden CLI11::CLI11 polardot_warnings)
+
+# ---------------------------------------------------------------- sim library and tools
+add_library(polardot_sim STATIC
+    sim/src/cli.cpp
+    sim/src/stimulus.cpp
+    sim/src/scoreboard.cpp
+    sim/src/stream.cpp
+    sim/src/vector_io.cpp
+    sim/src/summary.cpp)
+target_include_directories(polardot_sim PUBLIC sim/include)
+target_link_libraries(polardot_sim PUBLIC polardot_golden CLI11::CLI11 PRIVATE polardot_warnings)
+
+# ---------------------------------------------------------------- fuzzing
+# A build of its own (scripts/fuzz.sh): clang, libFuzzer, ASan and UBSan,
+# the parser and option code only, no Verilated models.
+if(POLARDOT_FUZZ)
+  foreach(target IN ITEMS vectors options)
+    add_executable(fuzz_${target} fuzz/fuzz_${target}.cpp)
+    target_link_libraries(fuzz_${target} PRIVATE polardot_sim)
+    target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+  endforeach()
+  return()
+endif()
 
 # ---------------------------------------------------------------- Verilated models
 # One static library holds every Verilated build; each parameter set is its
@@ -105,17 +144,6 @@ target_include_directories(polardot_scmodels SYSTEM PUBLIC
     ${VERILATOR_ROOT}/include ${VERILATOR_ROOT}/include/vltstd)
 target_compile_definitions(polardot_scmodels PUBLIC POLARDOT_TRACE=$<BOOL:${POLARDOT_TRACE}>)
 target_link_libraries(polardot_scmodels PUBLIC Threads::Threads)
-
-# ---------------------------------------------------------------- sim library and tools
-add_library(polardot_sim STATIC
-    sim/src/cli.cpp
-    sim/src/stimulus.cpp
-    sim/src/scoreboard.cpp
-    sim/src/stream.cpp
-    sim/src/vector_io.cpp
-    sim/src/summary.cpp)
-target_include_directories(polardot_sim PUBLIC sim/include)
-target_link_libraries(polardot_sim PUBLIC polardot_golden CLI11::CLI11 PRIVATE polardot_warnings)
 
 add_executable(polardot-sim sim/polardot_sim.cpp)
 target_link_libraries(polardot-sim PRIVATE polardot_sim polardot_vmodels CLI11::CLI11 polardot_warnings)
@@ -223,6 +251,13 @@ if(BUILD_TESTING)
 
   add_test(NAME lint.verilator_wall
            COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/lint.sh)
+  add_test(NAME formal.handshakes_24_clocks_both_designs
+           COMMAND ${CMAKE_COMMAND} -E env POLARDOT_FORMAL_OUT=${CMAKE_BINARY_DIR}/formal
+                   bash ${CMAKE_SOURCE_DIR}/formal/prove.sh 24)
+  set_tests_properties(formal.handshakes_24_clocks_both_designs PROPERTIES TIMEOUT 900)
+  add_test(NAME fuzz.smoke_15s_per_target
+           COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/fuzz.sh 15 ${CMAKE_BINARY_DIR}/fuzz)
+  set_tests_properties(fuzz.smoke_15s_per_target PROPERTIES TIMEOUT 600)
   add_test(NAME lint.clang_tidy COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/clang-tidy.sh ${CMAKE_BINARY_DIR})
   set_tests_properties(lint.clang_tidy PROPERTIES TIMEOUT 900)
   add_test(NAME synth.ice40_fig2_and_pipe

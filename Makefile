@@ -7,12 +7,15 @@ PROM    := $(BUILD)/polardot-prom
 SEED    ?= 1
 RANDOM_VECTORS ?= 100000
 
-.PHONY: help deps configure build test soak sim sim-sc wave wave-fst wave-png prom lint synth clean
+.PHONY: help deps configure build test test-sanitize fuzz formal soak sim sim-sc wave wave-fst wave-png prom lint synth clean
 
 help:
 	@echo "polardot make targets:"
 	@echo "  make sim     corner cases + $(RANDOM_VECTORS) seeded random vectors through the Fig. 2"
 	@echo "               block, checked bit for bit; summary; VCD of the first 100 clocks"
+	@echo "  make test-sanitize  every C++ test again under ASan + UBSan ($(SAN_BUILD)/)"
+	@echo "  make fuzz    libFuzzer on the CSV reader and the options, FUZZ_SECONDS=$(FUZZ_SECONDS) each"
+	@echo "  make formal  bounded proofs of the handshakes, FORMAL_DEPTH=$(FORMAL_DEPTH) clocks (Yosys sat)"
 	@echo "  make soak    10^7 vectors through each design under bursty stalls (SOAK_VECTORS=...)"
 	@echo "  make sim-sc  the same stream through the SystemC bench (sc_clock, driver and monitor threads)"
 	@echo "  make test    build and run every test (CTest: Catch2, SystemC, lint, synthesis check)"
@@ -50,6 +53,25 @@ sim-sc: build
 	$(BUILD)/polardot-sim-sc --corners --random $(RANDOM_VECTORS) --seed $(SEED) \
 	  --stall-in 0.2 --stall-out 0.3 --vcd $(BUILD)/sim-sc.vcd --trace-to 100
 	@echo "waveform of the first 100 clocks: $(BUILD)/sim-sc.vcd  (gtkwave $(BUILD)/sim-sc.vcd)"
+
+# Every C++ test again, with everything (golden, harness, tools, Verilated
+# models) built with AddressSanitizer and UndefinedBehaviorSanitizer.
+SAN_BUILD ?= build-sanitize
+test-sanitize: deps
+	@test -f $(SAN_BUILD)/CMakeCache.txt || \
+	  cmake -S . -B $(SAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPOLARDOT_SANITIZE=ON
+	cmake --build $(SAN_BUILD) -j $(JOBS)
+	cd $(SAN_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  ctest -j $(JOBS) --output-on-failure -E '^(lint|synth|fuzz)\.'
+
+FUZZ_SECONDS ?= 300
+fuzz: deps
+	@bash scripts/fuzz.sh $(FUZZ_SECONDS) $(BUILD)-fuzz
+
+FORMAL_DEPTH ?= 40
+formal:
+	@POLARDOT_FORMAL_OUT=$(abspath $(BUILD))/formal bash formal/prove.sh $(FORMAL_DEPTH)
 
 SOAK_VECTORS ?= 10000000
 soak: build

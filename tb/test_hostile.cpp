@@ -33,7 +33,7 @@ struct Case {
 };
 
 std::string ten_megabyte_line() {
-    return std::string(10 * 1024 * 1024, '7') + ",0,0,0\n";
+    return std::string(std::size_t{10} * 1024 * 1024, '7') + ",0,0,0\n";
 }
 
 const std::string kGood = "1,2,3,4\n5,6,7,8\n";

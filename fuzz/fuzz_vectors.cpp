@@ -1,0 +1,47 @@
+// libFuzzer target: the CSV vector reader (sim/src/vector_io.cpp).
+// The first byte picks the unit and the widths, the rest is the file.
+// Properties: no crash, no undefined behaviour, no exception other than
+// InputError; every vector read is in range, evaluates, and survives a
+// write-read round trip unchanged.
+#include <cstddef>
+#include <cstdint>
+#include <sstream>
+#include <string>
+
+#include "polardot/golden.hpp"
+#include "polardot/sim/scoreboard.hpp"
+#include "polardot/sim/vector_io.hpp"
+
+namespace {
+const polardot::Widths kWidths[] = {{12, 12}, {8, 8}, {10, 14}, {3, 2}, {24, 28}};
+
+[[noreturn]] void fail() {
+    __builtin_trap();
+}
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    if (size == 0) return 0;
+    using namespace polardot;
+    const Widths w = kWidths[data[0] % 5];
+    const AngleUnit unit = static_cast<AngleUnit>((data[0] / 5) % 3);
+    std::istringstream in(std::string(reinterpret_cast<const char*>(data + 1), size - 1));
+    std::vector<AngleVector> vectors;
+    try {
+        vectors = sim::read_vectors(in, "fuzz.csv", w, unit);
+    } catch (const sim::InputError& e) {
+        if (std::string(e.what()).rfind("fuzz.csv", 0) != 0) fail();  // names the source
+        return 0;
+    }
+    if (w.angle_w > 12) return 0;  // a golden table at 24 bits is too big per input
+    const GoldenModel golden(w);
+    std::string text;
+    for (const auto& v : vectors) {
+        golden.check_codes(v);  // throws (a finding) if a code is out of range
+        (void)golden.dot(v);
+        text += sim::format_vector(v) + "\n";
+    }
+    std::istringstream again(text);
+    if (sim::read_vectors(again, "again", w, AngleUnit::code) != vectors) fail();
+    return 0;
+}
