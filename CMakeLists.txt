@@ -30,10 +30,12 @@ if(POLARDOT_SANITIZE OR POLARDOT_FUZZ)
   add_compile_options(${POLARDOT_SAN_FLAGS})
   add_link_options(-fsanitize=address,undefined)
   # Waiver: GTKWave's FST writer, which Verilator compiles into
-  # verilated_fst_c.cpp, stores words at unaligned addresses on purpose
-  # (fstapi.c:858); UBSan's alignment check is off for that file alone.
+  # verilated_fst_c.cpp, stores words at unaligned addresses
+  # (fstapi.c:858) and shifts negative values (fstapi.c:1663), both as
+  # designed for x86.  UBSan is off for that third-party file alone;
+  # AddressSanitizer stays on.
   set_source_files_properties(${VERILATOR_ROOT}/include/verilated_fst_c.cpp
-                              PROPERTIES COMPILE_OPTIONS -fno-sanitize=alignment)
+                              PROPERTIES COMPILE_OPTIONS -fno-sanitize=undefined)
 endif()
 
 set(POLARDOT_RTL_DIR ${CMAKE_SOURCE_DIR}/rtl)
