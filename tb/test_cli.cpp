@@ -16,8 +16,10 @@
 #include "polardot/sim/scoreboard.hpp"
 #include "polardot/sim/stimulus.hpp"
 #include "polardot/sim/vector_io.hpp"
+#include "tb_common.hpp"
 
 using namespace polardot;
+using polardot::tb::read_file;
 
 namespace {
 
@@ -26,13 +28,6 @@ struct Run {
     std::string out;
     std::string err;
 };
-
-std::string read_file(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
 
 bool exists(const std::string& path) {
     struct stat st;
@@ -74,8 +69,7 @@ Run run(const TempDir& t, const std::string& args, const std::string& stdin_text
     const std::string err = t.path(".stderr");
     const std::string cmd =
         std::string("'") + exe + "' " + args + " <'" + in + "' >'" + out + "' 2>'" + err + "'";
-    const int raw = std::system(cmd.c_str());
-    Run r{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, read_file(out), read_file(err)};
+    Run r{tb::run_shell(cmd), read_file(out), read_file(err)};
     std::remove(in.c_str());
     std::remove(out.c_str());
     std::remove(err.c_str());

@@ -18,6 +18,8 @@
 #include <string>
 #include <vector>
 
+#include "tb_common.hpp"
+
 namespace {
 
 enum class Tool { sim, sim_sc, prom };
@@ -396,13 +398,6 @@ const char* tool_name(Tool t) {
     return "";
 }
 
-std::string slurp(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
 std::string listing(const std::string& dir) {
     std::string s;
     if (FILE* p = ::popen(("cd '" + dir + "' && find . -mindepth 1 | sort").c_str(), "r")) {
@@ -447,9 +442,8 @@ TEST_CASE("hostile inputs: exit status, exact message, nothing left behind") {
         std::ofstream(in, std::ios::binary) << c.stdin_text;
         const std::string cmd = "cd '" + dir + "' && '" + exe(c.tool) + "' " + c.args + " <'" + in +
                                 "' >/dev/null 2>'" + err + "'";
-        const int raw = std::system(cmd.c_str());
-        const int status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-        const std::string stderr_text = slurp(err);
+        const int status = polardot::tb::run_shell(cmd);
+        const std::string stderr_text = polardot::tb::read_file(err);
         std::remove(in.c_str());
         std::remove(err.c_str());
         INFO("stderr: " << stderr_text.substr(0, 400));
@@ -465,7 +459,7 @@ TEST_CASE("hostile inputs: exit status, exact message, nothing left behind") {
 
 TEST_CASE("hostile inputs: docs/reliability.md shows every row as it is tested") {
     const auto all = cases();
-    const std::string doc = slurp(POLARDOT_RELIABILITY_DOC);
+    const std::string doc = polardot::tb::read_file(POLARDOT_RELIABILITY_DOC);
     const bool print = std::getenv("POLARDOT_PRINT_TABLE") != nullptr;
     for (std::size_t n = 0; n < all.size(); ++n) {
         const std::string r = row(n + 1, all[n]);

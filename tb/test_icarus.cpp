@@ -24,18 +24,6 @@ using namespace polardot;
 
 namespace {
 
-std::string slurp(const std::string& path) {
-    std::ifstream in(path);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-int sh(const std::string& cmd) {
-    const int raw = std::system(cmd.c_str());
-    return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-}
-
 struct Run {
     std::string log;
     std::vector<std::int32_t> results;
@@ -66,9 +54,9 @@ Run run_icarus(int design, const std::vector<AngleVector>& vectors, std::uint64_
         "/polardot_cos.v " + rtl + "/polardot_combine.v " + rtl + "/polardot_fig2.v " + rtl +
         "/polardot_pipe.v " + POLARDOT_ICARUS_TB + " > '" + dir + "/compile.log' 2>&1";
     Run r;
-    if (sh(compile) != 0) {
-        r.log = "iverilog failed:\n" + slurp(dir + "/compile.log");
-        sh("rm -rf '" + dir + "'");
+    if (tb::run_shell(compile) != 0) {
+        r.log = "iverilog failed:\n" + tb::read_file(dir + "/compile.log");
+        tb::run_shell("rm -rf '" + dir + "'");
         return r;
     }
     const std::string simulate =
@@ -76,12 +64,12 @@ Run run_icarus(int design, const std::vector<AngleVector>& vectors, std::uint64_
         "/vectors.hex +results=" + dir + "/results.txt +n=" + std::to_string(vectors.size()) +
         " +seed=" + std::to_string(seed) + " +stall_in=" + std::to_string(stall_in) +
         " +stall_out=" + std::to_string(stall_out) + " > '" + dir + "/run.log' 2>&1";
-    sh(simulate);
-    r.log = slurp(dir + "/run.log");
+    tb::run_shell(simulate);
+    r.log = tb::read_file(dir + "/run.log");
     std::ifstream res(dir + "/results.txt");
     std::string line;
     while (std::getline(res, line)) r.results.push_back(std::stoi(line));
-    sh("rm -rf '" + dir + "'");
+    tb::run_shell("rm -rf '" + dir + "'");
     return r;
 }
 

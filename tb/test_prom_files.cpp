@@ -6,17 +6,12 @@
 
 #include "polardot/cos_table.hpp"
 #include "polardot/prom_hex.hpp"
+#include "tb_common.hpp"
 
 using namespace polardot;
+using polardot::tb::read_file;
 
-namespace {
-std::string read_file(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-}  // namespace
+namespace {}  // namespace
 
 TEST_CASE("committed PROM tables match a fresh regeneration") {
     for (const Widths& w : {Widths{12, 12}, Widths{8, 8}, Widths{10, 14}}) {

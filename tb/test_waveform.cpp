@@ -17,6 +17,7 @@
 #include "polardot/fig2_cycle_model.hpp"
 #include "polardot/sim/scoreboard.hpp"
 #include "polardot/sim/stimulus.hpp"
+#include "tb_common.hpp"
 #include "vcd_reader.hpp"
 
 using namespace polardot;
@@ -33,11 +34,6 @@ struct Dir {
     ~Dir() { std::system(("rm -rf '" + path + "'").c_str()); }
     std::string operator/(const std::string& name) const { return path + "/" + name; }
 };
-
-int sh(const std::string& cmd) {
-    const int raw = std::system(cmd.c_str());
-    return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-}
 
 // The dot_code column of polardot-sim's CSV.
 std::vector<std::int64_t> dot_codes(const std::string& csv_path) {
@@ -64,7 +60,7 @@ std::vector<std::int64_t> simulate(const Dir& d, const char* exe, const std::str
     in.close();
     const std::string cmd = std::string("'") + exe + "' '" + (d / "in.csv") + "' -o '" +
                             (d / "out.csv") + "' " + trace_opts + " 2>'" + (d / "log") + "'";
-    REQUIRE(sh(cmd) == 0);
+    REQUIRE(polardot::tb::run_shell(cmd) == 0);
     return dot_codes(d / "out.csv");
 }
 
@@ -121,8 +117,8 @@ TEST_CASE("VCD: paper names, and dot_q at the documented clock equals polardot-s
 TEST_CASE("FST through fst2vcd says the same") {
     Dir d;
     const auto codes = simulate(d, POLARDOT_SIM_EXE, "--fst '" + (d / "run.fst") + "'");
-    REQUIRE(sh("fst2vcd -f '" + (d / "run.fst") + "' -o '" + (d / "run.vcd") +
-               "' >/dev/null 2>&1") == 0);
+    REQUIRE(polardot::tb::run_shell("fst2vcd -f '" + (d / "run.fst") + "' -o '" + (d / "run.vcd") +
+                                    "' >/dev/null 2>&1") == 0);
     const VcdReader vcd(d / "run.vcd");
     check_names(vcd, "TOP.polardot_fig2.");
     check_results_at_documented_clocks(vcd, codes);
@@ -147,11 +143,11 @@ TEST_CASE("SystemC VCD and FST: paper names, and the results in output order") {
         std::string vcd_path = file;
         if (std::string(format) == "fst") {
             vcd_path = d / "run.vcd";
-            REQUIRE(sh(std::string("fst2vcd -f '")
-                           .append(file)
-                           .append("' -o '")
-                           .append(vcd_path)
-                           .append("' >/dev/null 2>&1")) == 0);
+            REQUIRE(polardot::tb::run_shell(std::string("fst2vcd -f '")
+                                                .append(file)
+                                                .append("' -o '")
+                                                .append(vcd_path)
+                                                .append("' >/dev/null 2>&1")) == 0);
         }
         const VcdReader vcd(vcd_path);
         const std::string top = "bench.dut.polardot_fig2.";

@@ -3,8 +3,6 @@
 #include <cmath>
 #include <utility>
 
-#include "polardot/reference.hpp"
-
 namespace polardot::sim {
 
 namespace {
@@ -30,7 +28,10 @@ void ErrorStats::add(double err_lsb, const AngleVector& v) {
 }
 
 Scoreboard::Scoreboard(const GoldenModel& golden, std::string context, bool measure_error)
-    : golden_(golden), context_(std::move(context)), measure_error_(measure_error) {}
+    : golden_(golden),
+      exact_(golden.widths()),
+      context_(std::move(context)),
+      measure_error_(measure_error) {}
 
 void Scoreboard::expect(const AngleVector& v) {
     queue_.push_back({v, golden_.dot(v), expected_++});
@@ -45,7 +46,7 @@ bool Scoreboard::observe(std::int32_t dot, std::uint64_t clock) {
     }
     const Entry e = queue_.front();
     queue_.pop_front();
-    if (measure_error_) error_.add(error_lsb(golden_.widths(), e.vector, dot), e.vector);
+    if (measure_error_) error_.add(exact_.error_lsb(e.vector, dot), e.vector);
     if (dot == e.dot) {
         ++matched_;
         return true;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "polardot/golden.hpp"
+#include "polardot/reference.hpp"
 
 namespace polardot::sim {
 
@@ -51,6 +52,7 @@ private:
         std::uint64_t index;
     };
     const GoldenModel& golden_;
+    ExactTable exact_;  // the exact dot product from a table, not trigonometry per result
     std::string context_;
     bool measure_error_;
     std::deque<Entry> queue_;
