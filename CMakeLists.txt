@@ -43,7 +43,17 @@ set(POLARDOT_PROM_DIR ${CMAKE_SOURCE_DIR}/rtl/prom)
 set(POLARDOT_RTL_COMMON
     ${POLARDOT_RTL_DIR}/polardot_rom.v
     ${POLARDOT_RTL_DIR}/polardot_cos.v
+    ${POLARDOT_RTL_DIR}/polardot_pipereg.v
+    ${POLARDOT_RTL_DIR}/polardot_mul.v
     ${POLARDOT_RTL_DIR}/polardot_combine.v)
+# The shell and arithmetic of the cost study's blocks (docs/hardware.md).
+set(POLARDOT_RTL_STUDY
+    ${POLARDOT_RTL_DIR}/polardot_lookups.v
+    ${POLARDOT_RTL_DIR}/polardot_outstage.v
+    ${POLARDOT_RTL_DIR}/polardot_combine_kim.v
+    ${POLARDOT_RTL_DIR}/polardot_combine_ikedo.v
+    ${POLARDOT_RTL_DIR}/polardot_combine_pts.v
+    ${POLARDOT_RTL_DIR}/polardot_combine_cart.v)
 
 # Warnings for the project's own C++ (not for Verilator's generated code).
 add_library(polardot_warnings INTERFACE)
@@ -60,7 +70,8 @@ add_library(polardot_golden STATIC
     golden/src/output_file.cpp
     golden/src/fig2_cycle_model.cpp
     golden/src/pipe_cycle_model.cpp
-    golden/src/accuracy.cpp)
+    golden/src/accuracy.cpp
+    golden/src/formulas.cpp)
 target_include_directories(polardot_golden PUBLIC golden/include)
 target_link_libraries(polardot_golden PUBLIC Threads::Threads PRIVATE polardot_warnings)
 
@@ -132,6 +143,40 @@ target_include_directories(polardot_vmodels SYSTEM PUBLIC
     ${VERILATOR_ROOT}/include ${VERILATOR_ROOT}/include/vltstd)
 target_link_libraries(polardot_vmodels PUBLIC Threads::Threads)
 
+# The blocks of the cost study, one formula each (no tracing: they are
+# checked result by result, not read in waveforms).
+# polardot_verilate_study(TAG TOP ANGLE_W COS_W [-GNAME=VALUE...]): class V<TAG>.
+add_library(polardot_study_models STATIC)
+function(polardot_verilate_study tag top angle_w cos_w)
+  set(extra "")
+  if(top STREQUAL "polardot_paper_fast")
+    set(extra ${POLARDOT_RTL_DIR}/polardot_paper.v)
+  endif()
+  if(top STREQUAL "polardot_cart")
+    set(widths -GCOS_W=${cos_w})
+  else()
+    set(widths -GANGLE_W=${angle_w} -GCOS_W=${cos_w}
+        "-GPROM_FILE=\"${POLARDOT_PROM_DIR}/polardot_cos_a${angle_w}_c${cos_w}.hex\"")
+  endif()
+  verilate(polardot_study_models
+    SOURCES ${POLARDOT_RTL_COMMON} ${POLARDOT_RTL_STUDY} ${extra} ${POLARDOT_RTL_DIR}/${top}.v
+    TOP_MODULE ${top}
+    PREFIX V${tag}
+    VERILATOR_ARGS -O3 --x-assign fast ${widths} ${ARGN})
+endfunction()
+foreach(formula IN ITEMS kim ikedo pts paper)
+  polardot_verilate_study(study_${formula}_pipe_a12_c12 polardot_${formula} 12 12 -GONE_PROM=0)
+  polardot_verilate_study(study_${formula}_seq_a12_c12 polardot_${formula} 12 12 -GONE_PROM=1)
+  polardot_verilate_study(study_${formula}_pipe_a8_c8 polardot_${formula} 8 8 -GONE_PROM=0)
+endforeach()
+polardot_verilate_study(study_paper_fast_a12_c12 polardot_paper_fast 12 12)
+polardot_verilate_study(study_paper_fast_a8_c8 polardot_paper_fast 8 8)
+polardot_verilate_study(study_cart_a12_c12 polardot_cart 12 12)
+target_compile_features(polardot_study_models PUBLIC cxx_std_17)
+target_include_directories(polardot_study_models SYSTEM PUBLIC
+    ${VERILATOR_ROOT}/include ${VERILATOR_ROOT}/include/vltstd)
+target_link_libraries(polardot_study_models PUBLIC Threads::Threads)
+
 # The SystemC builds (Debian's libsystemc-dev 2.3.4 is built for C++17, the
 # standard this project uses throughout: the API version check links only if
 # they agree).
@@ -172,6 +217,12 @@ if(BUILD_TESTING)
   add_executable(test_rtl tb/test_rtl.cpp)
   target_link_libraries(test_rtl PRIVATE polardot_sim polardot_vmodels polardot_catch_main polardot_warnings)
   catch_discover_tests(test_rtl TEST_PREFIX "rtl: " PROPERTIES TIMEOUT 900)
+
+  add_executable(test_formulas tb/test_formulas.cpp)
+  # polardot_vmodels brings the VCD runtime the harness refers to.
+  target_link_libraries(test_formulas PRIVATE polardot_sim polardot_study_models polardot_vmodels
+                        polardot_catch_main polardot_warnings)
+  catch_discover_tests(test_formulas TEST_PREFIX "study: " PROPERTIES TIMEOUT 600)
 
   add_executable(test_cli tb/test_cli.cpp)
   target_link_libraries(test_cli PRIVATE polardot_sim polardot_catch_main polardot_warnings)

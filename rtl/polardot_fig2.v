@@ -171,6 +171,8 @@ module polardot_fig2 #(
   polardot_combine #(
       .COS_W(COS_W)
   ) u_combine (
+      .clk_i(clk_i),
+      .en_i (1'b0),
       .g1_i (rg6_q),
       .g2_i (rg5_q),
       .c_i  (rg7_q),

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <random>
 #include <thread>
 #include <vector>
@@ -25,12 +26,13 @@ void AccuracyResult::merge(const AccuracyResult& o) {
 
 namespace {
 
+// Any model with dot(AngleVector): GoldenModel or FormulaModel.
 struct Accumulator {
-    const GoldenModel& golden;
+    std::function<std::int32_t(const AngleVector&)> dot_of;
     const ExactTable& exact;
     AccuracyResult r;
     void add(const AngleVector& v) {
-        const double e = exact.error_lsb(v, golden.dot(v));
+        const double e = exact.error_lsb(v, dot_of(v));
         r.sum_sq_lsb += e * e;
         ++r.vectors;
         if (e > r.worst_lsb) {
@@ -42,16 +44,15 @@ struct Accumulator {
 
 // Runs body(alpha_n, accumulator) for alpha_n in [0, 2^angle_w), interleaved
 // over the threads, and merges the results.
-template <class Body>
-AccuracyResult over_alpha_n(const Widths& widths, unsigned threads, Body body) {
-    const GoldenModel golden(widths);
+template <class Model, class Body>
+AccuracyResult over_alpha_n(const Widths& widths, unsigned threads, const Model& model, Body body) {
     const ExactTable exact(widths);
     threads = std::max(1U, threads);
     std::vector<AccuracyResult> parts(threads);
     std::vector<std::thread> pool;
     for (unsigned t = 0; t < threads; ++t) {
         pool.emplace_back([&, t] {
-            Accumulator acc{golden, exact, {}};
+            Accumulator acc{[&model](const AngleVector& v) { return model.dot(v); }, exact, {}};
             for (std::uint32_t an = t; an < widths.angle_codes(); an += threads) body(an, acc);
             parts[t] = acc.r;
         });
@@ -66,17 +67,20 @@ AccuracyResult over_alpha_n(const Widths& widths, unsigned threads, Body body) {
 
 AccuracyResult sweep_exhaustive(const Widths& widths, unsigned threads) {
     const std::uint32_t n = widths.angle_codes();
-    return over_alpha_n(widths, threads, [n](std::uint32_t an, Accumulator& acc) {
+    const GoldenModel golden(widths);
+    return over_alpha_n(widths, threads, golden, [n](std::uint32_t an, Accumulator& acc) {
         for (std::uint32_t al = 0; al < n; ++al) {
             for (std::uint32_t bn = 0; bn < n; ++bn) acc.add({an, bn, al, 0});
         }
     });
 }
 
-AccuracyResult sweep_random(const Widths& widths, std::uint64_t count, std::uint64_t seed) {
-    const GoldenModel golden(widths);
+namespace {
+template <class Model>
+AccuracyResult random_sweep(const Model& model, const Widths& widths, std::uint64_t count,
+                            std::uint64_t seed) {
     const ExactTable exact(widths);
-    Accumulator acc{golden, exact, {}};
+    Accumulator acc{[&model](const AngleVector& v) { return model.dot(v); }, exact, {}};
     std::mt19937_64 rng(seed);
     const std::uint32_t m = widths.angle_mask();
     for (std::uint64_t i = 0; i < count; ++i) {
@@ -86,6 +90,36 @@ AccuracyResult sweep_random(const Widths& widths, std::uint64_t count, std::uint
                  static_cast<std::uint32_t>(b) & m, static_cast<std::uint32_t>(b >> 32) & m});
     }
     return acc.r;
+}
+}  // namespace
+
+AccuracyResult sweep_random(const Widths& widths, std::uint64_t count, std::uint64_t seed) {
+    return random_sweep(GoldenModel(widths), widths, count, seed);
+}
+
+AccuracyResult sweep_formula_random(Formula formula, const Widths& widths, std::uint64_t count,
+                                    std::uint64_t seed) {
+    return random_sweep(FormulaModel(formula, widths), widths, count, seed);
+}
+
+AccuracyResult sweep_formula_exhaustive(Formula formula, const Widths& widths, unsigned threads) {
+    const std::uint32_t n = widths.angle_codes();
+    const FormulaModel model(formula, widths);
+    if (formula != Formula::cartesian) {
+        return over_alpha_n(widths, threads, model, [n](std::uint32_t an, Accumulator& acc) {
+            for (std::uint32_t al = 0; al < n; ++al) {
+                for (std::uint32_t bn = 0; bn < n; ++bn) acc.add({an, bn, al, 0});
+            }
+        });
+    }
+    // The Cartesian components depend on each azimuth, not on the difference.
+    return over_alpha_n(widths, threads, model, [n](std::uint32_t an, Accumulator& acc) {
+        for (std::uint32_t al = 0; al < n; ++al) {
+            for (std::uint32_t bn = 0; bn < n; ++bn) {
+                for (std::uint32_t bl = 0; bl < n; ++bl) acc.add({an, bn, al, bl});
+            }
+        }
+    });
 }
 
 std::vector<std::uint32_t> saturated_codes(const Widths& widths) {
@@ -102,7 +136,8 @@ AccuracyResult sweep_saturated(const Widths& widths, unsigned threads) {
     const std::vector<std::uint32_t> sat = saturated_codes(widths);
     const std::uint32_t n = widths.angle_codes();
     const std::uint32_t m = widths.angle_mask();
-    return over_alpha_n(widths, threads, [&sat, n, m](std::uint32_t an, Accumulator& acc) {
+    const GoldenModel golden(widths);
+    return over_alpha_n(widths, threads, golden, [&sat, n, m](std::uint32_t an, Accumulator& acc) {
         // alpha_l with alpha_n - alpha_l saturated (G1), then with
         // alpha_n + alpha_l saturated (G2) unless already counted.
         std::vector<std::uint32_t> alphas;

@@ -28,13 +28,24 @@ void ErrorStats::add(double err_lsb, const AngleVector& v) {
 }
 
 Scoreboard::Scoreboard(const GoldenModel& golden, std::string context, bool measure_error)
-    : golden_(golden),
-      exact_(golden.widths()),
+    : Scoreboard(
+          golden.widths(), [&golden](const AngleVector& v) { return golden.dot(v); },
+          std::move(context), measure_error) {}
+
+Scoreboard::Scoreboard(const FormulaModel& formula, std::string context, bool measure_error)
+    : Scoreboard(
+          formula.widths(), [&formula](const AngleVector& v) { return formula.dot(v); },
+          std::move(context), measure_error) {}
+
+Scoreboard::Scoreboard(const Widths& widths, DotFunction expected, std::string context,
+                       bool measure_error)
+    : expected_dot_(std::move(expected)),
+      exact_(widths),
       context_(std::move(context)),
       measure_error_(measure_error) {}
 
 void Scoreboard::expect(const AngleVector& v) {
-    queue_.push_back({v, golden_.dot(v), expected_++});
+    queue_.push_back({v, expected_dot_(v), expected_++});
 }
 
 bool Scoreboard::observe(std::int32_t dot, std::uint64_t clock) {

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 
+#include "polardot/formulas.hpp"
 #include "polardot/golden.hpp"
 
 namespace polardot {
@@ -33,5 +34,13 @@ std::vector<std::uint32_t> saturated_codes(const Widths& widths);
 // With the analysis of docs/accuracy.md for the other inputs, this makes the
 // 2 LSB bound complete at a given width.
 AccuracyResult sweep_saturated(const Widths& widths, unsigned threads);
+
+// The same for any formula of the cost study.  Exhaustive: every distinct
+// input, 2^(3 ANGLE_W) vectors for the polar formulas (the result depends on
+// the azimuth difference alone) and 2^(4 ANGLE_W) for the Cartesian one,
+// whose components depend on each azimuth.
+AccuracyResult sweep_formula_exhaustive(Formula formula, const Widths& widths, unsigned threads);
+AccuracyResult sweep_formula_random(Formula formula, const Widths& widths, std::uint64_t count,
+                                    std::uint64_t seed);
 
 }  // namespace polardot

@@ -4,9 +4,11 @@
 
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <string>
 #include <vector>
 
+#include "polardot/formulas.hpp"
 #include "polardot/golden.hpp"
 #include "polardot/reference.hpp"
 
@@ -25,6 +27,8 @@ class Scoreboard {
 public:
     // context: printed with every failure (the seed and the stream settings).
     Scoreboard(const GoldenModel& golden, std::string context, bool measure_error = true);
+    // The expected results of one of the cost study's formulas instead.
+    Scoreboard(const FormulaModel& formula, std::string context, bool measure_error = true);
 
     void expect(const AngleVector& v);
     // A result appeared on the output; returns true when it matched.
@@ -51,7 +55,11 @@ private:
         std::int32_t dot;
         std::uint64_t index;
     };
-    const GoldenModel& golden_;
+    using DotFunction = std::function<std::int32_t(const AngleVector&)>;
+    Scoreboard(const Widths& widths, DotFunction expected, std::string context,
+               bool measure_error);
+
+    DotFunction expected_dot_;
     ExactTable exact_;  // the exact dot product from a table, not trigonometry per result
     std::string context_;
     bool measure_error_;

@@ -70,8 +70,9 @@ struct NoCycleModel {
     Fig2Registers registers() const { return {}; }
 };
 
-template <class Dut, class CycleModel>
-StreamReport run_stream(Dut& dut, CycleModel* model, const GoldenModel& golden,
+// Reference: the GoldenModel, or a FormulaModel for the cost study's blocks.
+template <class Dut, class CycleModel, class Reference>
+StreamReport run_stream(Dut& dut, CycleModel* model, const Reference& golden,
                         const VectorSource& source, const StreamOptions& opt) {
     Scoreboard board(golden, opt.context, opt.measure_error);
     StallPattern in_gaps(opt.stall_in, opt.mean_burst, opt.seed ^ 0x9e3779b97f4a7c15ULL);

@@ -1,0 +1,73 @@
+// Bit-exact models of every formula of the cost study (docs/hardware.md):
+// (1) Cartesian, (2) Kim et al., (3) Ikedo corrected, (5) product to sum and
+// (7) the paper's, each with the PROM1 table of SPEC section 2, exact
+// integer arithmetic and one final rounding (round half up), as the RTL
+// blocks polardot_cart, polardot_kim, polardot_ikedo, polardot_pts and
+// polardot_paper / polardot_fig2 / polardot_pipe compute them.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "polardot/cos_table.hpp"
+#include "polardot/golden.hpp"
+#include "polardot/widths.hpp"
+
+namespace polardot {
+
+enum class Formula { cartesian, kim, ikedo, product_to_sum, paper };
+
+inline constexpr std::array<Formula, 5> kFormulas{Formula::cartesian, Formula::kim, Formula::ikedo,
+                                                  Formula::product_to_sum, Formula::paper};
+
+// Short names ("cart", "kim", "ikedo", "pts", "paper") and the paper's numbers.
+const char* formula_name(Formula f);
+const char* formula_equation(Formula f);  // "(1)", "(2)", ...
+std::optional<Formula> parse_formula(const std::string& name);
+int formula_lookups(Formula f);      // cosine reads per result (0 for Cartesian)
+int formula_multipliers(Formula f);  // multipliers in the arithmetic
+
+// A unit vector as three signed components, (cos_w + 1) bits, x 2^-cos_w:
+// each is round(2^cos_w v) with the magnitude saturated at 2^cos_w - 1,
+// as PROM1's words are.
+struct CartesianVector {
+    std::int32_t x = 0, y = 0, z = 0;
+};
+std::int32_t quantize_component(int cos_w, double value);
+
+// The arithmetic of each formula from its table reads (x 2^-cos_w each).
+std::int32_t cartesian_dot(int cos_w, const CartesianVector& n, const CartesianVector& l);
+std::int32_t kim_dot(int cos_w, std::int32_t cos_n, std::int32_t cos_l, std::int32_t sin_n,
+                     std::int32_t sin_l, std::int32_t c);
+std::int32_t ikedo_dot(int cos_w, std::int32_t g1, std::int32_t cos_n, std::int32_t cos_l,
+                       std::int32_t c);
+std::int32_t product_to_sum_dot(int cos_w, std::int32_t g1, std::int32_t g2, std::int32_t c);
+
+class FormulaModel {
+public:
+    FormulaModel(Formula formula, const Widths& widths);
+
+    Formula formula() const { return formula_; }
+    const Widths& widths() const { return table_.widths(); }
+
+    // The result of the formula's block for four angle codes.  For the
+    // Cartesian block the angles are first turned into components
+    // (cartesian()), which is what its testbench feeds it.
+    std::int32_t dot(const AngleVector& v) const;
+
+    // eq. (4) from angle codes, quantized: (cos a sin b, sin a, cos a cos b).
+    CartesianVector cartesian(std::uint32_t alpha, std::uint32_t beta) const;
+
+private:
+    CartesianVector quantized(std::uint32_t alpha, std::uint32_t beta) const;
+
+    Formula formula_;
+    CosTable table_;
+    std::vector<double> cos_, sin_;  // of every angle code, for the Cartesian components
+    std::vector<CartesianVector> cart_;  // every (alpha, beta) when ANGLE_W <= 10: index alpha << angle_w | beta
+};
+
+}  // namespace polardot

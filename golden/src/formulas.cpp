@@ -1,0 +1,165 @@
+#include "polardot/formulas.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "polardot/reference.hpp"
+
+namespace polardot {
+
+const char* formula_name(Formula f) {
+    switch (f) {
+        case Formula::cartesian: return "cart";
+        case Formula::kim: return "kim";
+        case Formula::ikedo: return "ikedo";
+        case Formula::product_to_sum: return "pts";
+        case Formula::paper: return "paper";
+    }
+    return "?";
+}
+
+const char* formula_equation(Formula f) {
+    switch (f) {
+        case Formula::cartesian: return "(1)";
+        case Formula::kim: return "(2)";
+        case Formula::ikedo: return "(3)";
+        case Formula::product_to_sum: return "(5)";
+        case Formula::paper: return "(7)";
+    }
+    return "?";
+}
+
+std::optional<Formula> parse_formula(const std::string& name) {
+    for (Formula f : kFormulas) {
+        if (name == formula_name(f)) return f;
+    }
+    return std::nullopt;
+}
+
+int formula_lookups(Formula f) {
+    switch (f) {
+        case Formula::cartesian: return 0;
+        case Formula::kim: return 5;
+        case Formula::ikedo: return 4;
+        case Formula::product_to_sum:
+        case Formula::paper: return 3;
+    }
+    return 0;
+}
+
+int formula_multipliers(Formula f) {
+    switch (f) {
+        case Formula::cartesian:
+        case Formula::kim: return 3;
+        case Formula::ikedo: return 2;
+        case Formula::product_to_sum:
+        case Formula::paper: return 1;
+    }
+    return 0;
+}
+
+std::int32_t quantize_component(int cos_w, double value) {
+    const double limit = std::ldexp(1.0, cos_w) - 1.0;
+    const double magnitude = std::min(std::round(std::ldexp(std::fabs(value), cos_w)), limit);
+    return static_cast<std::int32_t>(value < 0 ? -magnitude : magnitude);
+}
+
+namespace {
+// floor(d / 2^shift + 1/2): an arithmetic shift after adding half an LSB.
+std::int32_t round_shift(std::int64_t d, int shift) {
+    return static_cast<std::int32_t>((d + (std::int64_t{1} << (shift - 1))) >> shift);
+}
+}  // namespace
+
+std::int32_t cartesian_dot(int cos_w, const CartesianVector& n, const CartesianVector& l) {
+    const std::int64_t d = std::int64_t{n.x} * l.x + std::int64_t{n.y} * l.y +
+                           std::int64_t{n.z} * l.z;  // x 2^-2cos_w
+    return round_shift(d, cos_w);
+}
+
+std::int32_t kim_dot(int cos_w, std::int32_t cos_n, std::int32_t cos_l, std::int32_t sin_n,
+                     std::int32_t sin_l, std::int32_t c) {
+    const std::int64_t mul_s = std::int64_t{sin_n} * sin_l;  // x 2^-2cos_w
+    const std::int64_t mul_c = std::int64_t{cos_n} * cos_l;  // x 2^-2cos_w
+    const std::int64_t mul_cc = mul_c * c;                   // x 2^-3cos_w
+    return round_shift(mul_s * (std::int64_t{1} << cos_w) + mul_cc, 2 * cos_w);
+}
+
+std::int32_t ikedo_dot(int cos_w, std::int32_t g1, std::int32_t cos_n, std::int32_t cos_l,
+                       std::int32_t c) {
+    const std::int64_t mul_c = std::int64_t{cos_n} * cos_l;          // x 2^-2cos_w
+    const std::int64_t sum_c = std::int64_t{c} - (1LL << cos_w);     // x 2^-cos_w
+    const std::int64_t mul_e = mul_c * sum_c;                        // x 2^-3cos_w
+    return round_shift(std::int64_t{g1} * (1LL << (2 * cos_w)) + mul_e, 2 * cos_w);
+}
+
+std::int32_t product_to_sum_dot(int cos_w, std::int32_t g1, std::int32_t g2, std::int32_t c) {
+    const std::int64_t sum_s = std::int64_t{g1} + g2;  // x 2^-cos_w
+    const std::int64_t sum_f = std::int64_t{g1} - g2;  // x 2^-cos_w
+    // 1/2 S C + 1/2 F at x 2^-(2 cos_w + 1): S C, and F moved up cos_w places.
+    return round_shift(sum_s * c + sum_f * (1LL << cos_w), cos_w + 1);
+}
+
+FormulaModel::FormulaModel(Formula formula, const Widths& widths)
+    : formula_(formula), table_(widths) {
+    if (formula == Formula::cartesian) {
+        cos_.resize(widths.angle_codes());
+        sin_.resize(widths.angle_codes());
+        for (std::uint32_t a = 0; a < widths.angle_codes(); ++a) {
+            cos_[a] = std::cos(code_to_radians(widths, a));
+            sin_[a] = std::sin(code_to_radians(widths, a));
+        }
+        if (widths.angle_w <= 10) {
+            const std::uint32_t n = widths.angle_codes();
+            cart_.reserve(std::size_t{n} * n);
+            for (std::uint32_t a = 0; a < n; ++a) {
+                for (std::uint32_t b = 0; b < n; ++b) cart_.push_back(quantized(a, b));
+            }
+        }
+    }
+}
+
+CartesianVector FormulaModel::quantized(std::uint32_t alpha, std::uint32_t beta) const {
+    const int w = widths().cos_w;
+    return {quantize_component(w, cos_[alpha] * sin_[beta]), quantize_component(w, sin_[alpha]),
+            quantize_component(w, cos_[alpha] * cos_[beta])};
+}
+
+CartesianVector FormulaModel::cartesian(std::uint32_t alpha, std::uint32_t beta) const {
+    if (cos_.empty()) throw std::logic_error("FormulaModel::cartesian on a polar formula");
+    const std::uint32_t m = widths().angle_mask();
+    alpha &= m;
+    beta &= m;
+    if (!cart_.empty()) return cart_[(std::size_t{alpha} << widths().angle_w) | beta];
+    return quantized(alpha, beta);
+}
+
+std::int32_t FormulaModel::dot(const AngleVector& v) const {
+    const Widths& w = widths();
+    const std::uint32_t m = w.angle_mask();
+    const std::uint32_t quarter = w.quarter();
+    const CosTable& t = table_;
+    switch (formula_) {
+        case Formula::cartesian:
+            return cartesian_dot(w.cos_w, cartesian(v.alpha_n, v.beta_n),
+                                 cartesian(v.alpha_l, v.beta_l));
+        case Formula::kim:
+            return kim_dot(w.cos_w, t.cos(v.alpha_n), t.cos(v.alpha_l),
+                           t.cos((v.alpha_n - quarter) & m), t.cos((v.alpha_l - quarter) & m),
+                           t.cos((v.beta_l - v.beta_n) & m));
+        case Formula::ikedo:
+            return ikedo_dot(w.cos_w, t.cos((v.alpha_l - v.alpha_n) & m), t.cos(v.alpha_n),
+                             t.cos(v.alpha_l), t.cos((v.beta_l - v.beta_n) & m));
+        case Formula::product_to_sum:
+            return product_to_sum_dot(w.cos_w, t.cos((v.alpha_n - v.alpha_l) & m),
+                                      t.cos((v.alpha_n + v.alpha_l) & m),
+                                      t.cos((v.beta_n - v.beta_l) & m));
+        case Formula::paper:
+            return combine_dot(w.cos_w, t.cos((v.alpha_n - v.alpha_l) & m),
+                               t.cos((v.alpha_n + v.alpha_l) & m),
+                               t.cos((v.beta_n - v.beta_l) & m));
+    }
+    return 0;
+}
+
+}  // namespace polardot

@@ -1,0 +1,87 @@
+`default_nettype none
+// polardot_cart: the Cartesian dot product, formula (1), for the cost
+// study: N and L come as three signed components each, no lookup, three
+// multipliers (polardot_combine_cart), one result per clock.
+//
+//   n*_i, l*_i --> rg_q (6 components) --> u_combine --> dot_q --> dot_o
+//                  valid_q                                out_valid
+//
+// Latency 2: a vector taken in clock 0 is on dot_o from clock 2.  Same
+// handshakes and reset as the other blocks; the output side is the shared
+// polardot_outstage.
+//
+// Parameters
+//   COS_W   component fraction bits: a component c means c / 2^COS_W
+//
+// Ports
+//   clk_i, rst_ni (asynchronous, active low), in_valid_i, in_ready_o
+//   nx_i, ny_i, nz_i, lx_i, ly_i, lz_i   COS_W+1 bits signed, x 2^-COS_W
+//   out_valid_o, out_ready_i, dot_o (COS_W+2 signed, x 2^-COS_W)
+module polardot_cart #(
+    parameter integer COS_W = 12
+) (
+    input  wire                    clk_i,
+    input  wire                    rst_ni,
+    input  wire                    in_valid_i,
+    output wire                    in_ready_o,
+    input  wire signed [  COS_W:0] nx_i,
+    input  wire signed [  COS_W:0] ny_i,
+    input  wire signed [  COS_W:0] nz_i,
+    input  wire signed [  COS_W:0] lx_i,
+    input  wire signed [  COS_W:0] ly_i,
+    input  wire signed [  COS_W:0] lz_i,
+    output wire                    out_valid_o,
+    input  wire                    out_ready_i,
+    output wire signed [COS_W+1:0] dot_o
+);
+
+  localparam integer CW = COS_W + 1;  // one component
+
+  reg           valid_q;
+  reg [6*CW-1:0] rg_q;  // {nx, ny, nz, lx, ly, lz}
+  wire          take;
+  assign in_ready_o = !valid_q || take;
+
+  always @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      valid_q <= 1'b0;
+      rg_q    <= {(6 * CW) {1'b0}};
+    end else if (in_ready_o) begin
+      valid_q <= in_valid_i;
+      if (in_valid_i) rg_q <= {nx_i, ny_i, nz_i, lx_i, ly_i, lz_i};
+    end
+  end
+
+  wire signed [COS_W+1:0] result;  // COS_W+2 bits signed, x 2^-COS_W
+  polardot_combine_cart #(
+      .COS_W(COS_W)
+  ) u_combine (
+      .nx_i (rg_q[5*CW+:CW]),
+      .ny_i (rg_q[4*CW+:CW]),
+      .nz_i (rg_q[3*CW+:CW]),
+      .lx_i (rg_q[2*CW+:CW]),
+      .ly_i (rg_q[1*CW+:CW]),
+      .lz_i (rg_q[0*CW+:CW]),
+      .dot_o(result)
+  );
+
+  wire stage_en;
+  polardot_outstage #(
+      .WIDTH (COS_W + 2),
+      .STAGES(0)
+  ) u_out (
+      .clk_i      (clk_i),
+      .rst_ni     (rst_ni),
+      .valid_i    (valid_q),
+      .take_o     (take),
+      .stage_en_o (stage_en),
+      .result_i   (result),
+      .out_valid_o(out_valid_o),
+      .out_ready_i(out_ready_i),
+      .dot_o      (dot_o)
+  );
+
+  wire unused_ok = &{1'b0, stage_en};
+
+endmodule
+`default_nettype wire

@@ -1,0 +1,177 @@
+`default_nettype none
+// polardot_lookups: the front half every formula block of the cost study
+// shares (docs/hardware.md): the input handshake and register, the cosine
+// reads, and the registers that hold the cosines for the arithmetic.
+//
+// The block above it says which angles to look up: it sees the held input
+// word on held_o and drives the LOOKUPS angle codes on addr_i (sums and
+// differences of the held angles, combinational).  Two ways to read them:
+//
+//   ONE_PROM = 0: LOOKUPS copies of PROM1 (cosine units), all read in the
+//   same clock; a new word every clock.
+//
+//     in_data_i -> held_q --addr_i--> u_prom1[k] (read) --> cos_q[k] --> cos_o
+//                  valid_q[1]         valid_q[2]            valid_q[3]
+//
+//   ONE_PROM = 1: one PROM1 read LOOKUPS times through a multiplexer (MX1 of
+//   Fig. 2), one read per clock; a new word every LOOKUPS clocks.  The next
+//   word is taken in the clock of the last read, so its reads follow on at
+//   once.  When the cosine set is complete and the arithmetic cannot take
+//   it (take_i low), the read side freezes, so no read overwrites cos_q.
+//
+//     in_data_i -> held_q --addr_i[phase_q]--> mx1 --> u_prom1 --> cos_q[rd_idx_q]
+//
+// Timing (no stalls, a word taken in clock 0):
+//   ONE_PROM = 0: cos_valid_o high in clock 3.
+//   ONE_PROM = 1: reads in clocks 1..LOOKUPS, cos_valid_o high in clock
+//                 LOOKUPS + 2.
+// The set on cos_o is consumed on an edge with cos_valid_o and take_i high.
+// in_ready_o depends on take_i combinationally in both modes (valid/ready
+// allows it); no valid waits for a ready.
+//
+// Parameters
+//   ANGLE_W    angle code width
+//   COS_W      PROM1 word width; each cosine is COS_W+1 bits signed, x 2^-COS_W
+//   IN_W       width of the input word (the angles of one vector)
+//   LOOKUPS    cosine reads per result (>= 2)
+//   ONE_PROM   0: LOOKUPS copies of PROM1, 1: one PROM1
+//   PROM_FILE  absolute path of PROM1's $readmemh file
+//
+// Ports
+//   clk_i, rst_ni                  1      clock, asynchronous reset (active low)
+//   in_valid_i, in_ready_o         1      input handshake
+//   in_data_i                   IN_W      input word
+//   held_o                      IN_W      the input register, for the addresses
+//   addr_i         LOOKUPS*ANGLE_W       angle code k in bits [k*ANGLE_W +: ANGLE_W]
+//   cos_valid_o                    1      cos_o holds a complete set
+//   take_i                         1      the arithmetic takes the set this clock
+//   cos_o      LOOKUPS*(COS_W+1)         cosine k in bits [k*(COS_W+1) +: COS_W+1]
+module polardot_lookups #(
+    parameter integer ANGLE_W   = 12,
+    parameter integer COS_W     = 12,
+    parameter integer IN_W      = 48,
+    parameter integer LOOKUPS   = 3,
+    parameter integer ONE_PROM  = 0,
+    parameter         PROM_FILE = ""
+) (
+    input  wire                             clk_i,
+    input  wire                             rst_ni,
+    input  wire                             in_valid_i,
+    output wire                             in_ready_o,
+    input  wire [                 IN_W-1:0] in_data_i,
+    output wire [                 IN_W-1:0] held_o,
+    input  wire [      LOOKUPS*ANGLE_W-1:0] addr_i,
+    output wire                             cos_valid_o,
+    input  wire                             take_i,
+    output wire [LOOKUPS*(COS_W+1)-1:0]     cos_o
+);
+
+  localparam integer CW = COS_W + 1;  // one cosine: COS_W+1 bits signed, x 2^-COS_W
+
+  reg [IN_W-1:0] held_q;  // the input angles (RG1..RG4 of Fig. 2)
+  reg [LOOKUPS*CW-1:0] cos_q;  // the cosines (RG5..RG7 of Fig. 2)
+  assign held_o = held_q;
+  assign cos_o  = cos_q;
+
+  genvar k;
+  generate
+    if (ONE_PROM == 0) begin : g_copies
+      // ---------------------------------------------------- LOOKUPS copies
+      reg [3:1] valid_q;  // 1: held_q, 2: PROM reads, 3: cos_q
+      wire en3 = !valid_q[3] || take_i;  // cos_q
+      wire en2 = !valid_q[2] || en3;  // PROM1 copies
+      wire en1 = !valid_q[1] || en2;  // held_q
+      assign in_ready_o  = en1;
+      assign cos_valid_o = valid_q[3];
+
+      always @(posedge clk_i or negedge rst_ni) begin
+        if (!rst_ni) begin
+          valid_q <= 3'b000;
+          held_q  <= {IN_W{1'b0}};
+        end else begin
+          if (en1) valid_q[1] <= in_valid_i;
+          if (en2) valid_q[2] <= valid_q[1];
+          if (en3) valid_q[3] <= valid_q[2];
+          if (en1 && in_valid_i) held_q <= in_data_i;
+        end
+      end
+
+      wire [LOOKUPS*CW-1:0] rd;  // the reads, COS_W+1 bits signed each, x 2^-COS_W
+      for (k = 0; k < LOOKUPS; k = k + 1) begin : g_prom1
+        polardot_cos #(
+            .ANGLE_W  (ANGLE_W),
+            .COS_W    (COS_W),
+            .PROM_FILE(PROM_FILE)
+        ) u_prom1 (
+            .clk_i  (clk_i),
+            .en_i   (en2),
+            .angle_i(addr_i[k*ANGLE_W+:ANGLE_W]),
+            .cos_o  (rd[k*CW+:CW])
+        );
+      end
+
+      always @(posedge clk_i or negedge rst_ni) begin
+        if (!rst_ni) cos_q <= {(LOOKUPS * CW) {1'b0}};
+        else if (en3 && valid_q[2]) cos_q <= rd;
+      end
+    end else begin : g_one
+      // ---------------------------------------------------- one PROM1
+      localparam integer PH_W = $clog2(LOOKUPS);
+      localparam integer LAST_I = LOOKUPS - 1;
+      wire [PH_W-1:0] last = LAST_I[PH_W-1:0];  // index of the last read
+
+      reg            busy_q;  // held_q has reads still to issue
+      reg [PH_W-1:0] phase_q;  // the next read to issue
+      reg            rd_valid_q;  // u_prom1 shows read rd_idx_q of a word
+      reg [PH_W-1:0] rd_idx_q;
+      reg            set_valid_q;  // cos_q is complete
+
+      wire           adv = !(set_valid_q && !take_i);  // freeze while a set waits
+      wire           issue = busy_q && adv;
+      wire           last_issue = issue && (phase_q == last);
+      assign in_ready_o  = !busy_q || last_issue;
+      assign cos_valid_o = set_valid_q;
+
+      wire [ANGLE_W-1:0] mx1 = addr_i[phase_q*ANGLE_W+:ANGLE_W];  // ANGLE_W bits: the angle read now
+      wire signed [COS_W:0] rd;  // COS_W+1 bits signed, x 2^-COS_W
+
+      polardot_cos #(
+          .ANGLE_W  (ANGLE_W),
+          .COS_W    (COS_W),
+          .PROM_FILE(PROM_FILE)
+      ) u_prom1 (
+          .clk_i  (clk_i),
+          .en_i   (adv),
+          .angle_i(mx1),
+          .cos_o  (rd)
+      );
+
+      always @(posedge clk_i or negedge rst_ni) begin
+        if (!rst_ni) begin
+          busy_q      <= 1'b0;
+          phase_q     <= {PH_W{1'b0}};
+          rd_valid_q  <= 1'b0;
+          rd_idx_q    <= {PH_W{1'b0}};
+          set_valid_q <= 1'b0;
+          held_q      <= {IN_W{1'b0}};
+          cos_q       <= {(LOOKUPS * CW) {1'b0}};
+        end else begin
+          if (adv) begin
+            rd_valid_q  <= issue;
+            rd_idx_q    <= phase_q;
+            set_valid_q <= rd_valid_q && (rd_idx_q == last);
+            if (rd_valid_q) cos_q[rd_idx_q*CW+:CW] <= rd;
+            if (issue) phase_q <= (phase_q == last) ? {PH_W{1'b0}} : phase_q + 1'b1;
+          end
+          if (last_issue) busy_q <= 1'b0;
+          if (in_valid_i && in_ready_o) begin
+            busy_q <= 1'b1;
+            held_q <= in_data_i;
+          end
+        end
+      end
+    end
+  endgenerate
+
+endmodule
+`default_nettype wire

@@ -1,0 +1,302 @@
+// The cost study's blocks (docs/hardware.md): every formula's bit-exact
+// model against real arithmetic, and every Verilated block against its
+// model, result by result, under stalls and reset, with its latency and
+// throughput.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <random>
+
+#include "polardot/accuracy.hpp"
+#include "polardot/formulas.hpp"
+#include "polardot/golden.hpp"
+#include "polardot/reference.hpp"
+#include "polardot/sim/formula_dut.hpp"
+#include "polardot/sim/stimulus.hpp"
+#include "polardot/sim/stream.hpp"
+#include "polardot/sim/study_models.hpp"
+#include "tb_common.hpp"
+
+using namespace polardot;
+using namespace polardot::sim;
+
+namespace {
+
+// ---------------------------------------------------------------- models
+
+// The formula in long double from the same table reads: the integer
+// arithmetic must be this value rounded once (half up).
+long double real_formula(Formula f, const CosTable& t, const FormulaModel& m, const AngleVector& v) {
+    const Widths& w = t.widths();
+    const std::uint32_t k = w.angle_mask();
+    const long double one = std::ldexp(1.0L, w.cos_w);
+    auto c = [&](std::uint32_t code) { return t.cos(code & k) / one; };
+    switch (f) {
+        case Formula::cartesian: {
+            const CartesianVector n = m.cartesian(v.alpha_n, v.beta_n);
+            const CartesianVector l = m.cartesian(v.alpha_l, v.beta_l);
+            return (static_cast<long double>(n.x) * l.x + static_cast<long double>(n.y) * l.y +
+                    static_cast<long double>(n.z) * l.z) /
+                   (one * one);
+        }
+        case Formula::kim:
+            return c(v.alpha_n - w.quarter()) * c(v.alpha_l - w.quarter()) +
+                   c(v.alpha_n) * c(v.alpha_l) * c(v.beta_l - v.beta_n);
+        case Formula::ikedo:
+            return c(v.alpha_l - v.alpha_n) +
+                   c(v.alpha_n) * c(v.alpha_l) * (c(v.beta_l - v.beta_n) - 1);
+        case Formula::product_to_sum:
+        case Formula::paper: {
+            const long double g1 = c(v.alpha_n - v.alpha_l), g2 = c(v.alpha_n + v.alpha_l);
+            return 0.5L * (g1 + g2) * c(v.beta_n - v.beta_l) + 0.5L * (g1 - g2);
+        }
+    }
+    return 0;
+}
+
+}  // namespace
+
+TEST_CASE("each formula's integer arithmetic is its real value rounded once, half up",
+          "[formula]") {
+    for (const Widths w : {Widths{12, 12}, Widths{8, 8}, Widths{10, 14}}) {
+        const CosTable table(w);
+        for (const Formula f : kFormulas) {
+            const FormulaModel model(f, w);
+            RandomVectors rnd(w, 77);
+            for (int i = 0; i < 20000; ++i) {
+                const AngleVector v = rnd.next();
+                const long double scaled = real_formula(f, table, model, v) * std::ldexp(1.0L, w.cos_w);
+                const long double expect = std::floor(scaled + 0.5L);
+                INFO(formula_name(f) << " at " << w.tag() << ", vector " << v.alpha_n << ","
+                                     << v.beta_n << "," << v.alpha_l << "," << v.beta_l);
+                REQUIRE(model.dot(v) == static_cast<std::int32_t>(expect));
+            }
+        }
+    }
+}
+
+TEST_CASE("(5) and (7) give the same bits on every input at 8/8 and on random 12/12",
+          "[formula]") {
+    for (const Widths w : {Widths{8, 8}, Widths{12, 12}}) {
+        const FormulaModel pts(Formula::product_to_sum, w);
+        const GoldenModel golden(w);
+        const FormulaModel paper(Formula::paper, w);
+        if (w.angle_w == 8) {
+            const std::uint32_t n = w.angle_codes();
+            for (std::uint32_t an = 0; an < n; ++an) {
+                for (std::uint32_t al = 0; al < n; ++al) {
+                    for (std::uint32_t db = 0; db < n; ++db) {
+                        const AngleVector v{an, db, al, 0};
+                        REQUIRE(pts.dot(v) == golden.dot(v));
+                    }
+                }
+            }
+        } else {
+            RandomVectors rnd(w, 5);
+            for (int i = 0; i < 1000000; ++i) {
+                const AngleVector v = rnd.next();
+                REQUIRE(pts.dot(v) == golden.dot(v));
+                REQUIRE(paper.dot(v) == golden.dot(v));
+            }
+        }
+    }
+}
+
+TEST_CASE("the azimuths enter the polar formulas by their difference alone", "[formula]") {
+    const Widths w{8, 8};
+    for (const Formula f : {Formula::kim, Formula::ikedo, Formula::product_to_sum}) {
+        const FormulaModel m(f, w);
+        RandomVectors rnd(w, 3);
+        for (int i = 0; i < 20000; ++i) {
+            AngleVector v = rnd.next();
+            const AngleVector shifted{v.alpha_n, 0, v.alpha_l, (v.beta_l - v.beta_n) & w.angle_mask()};
+            REQUIRE(m.dot(v) == m.dot(shifted));
+        }
+    }
+}
+
+TEST_CASE("error bounds at 8/8, every input (the Cartesian form on 2*10^6 random)",
+          "[formula][accuracy]") {
+    const Widths w{8, 8};
+    // Measured worst cases (docs/hardware.md); a bound a little above each.
+    struct Bound {
+        Formula formula;
+        double worst;
+    };
+    for (const Bound b : {Bound{Formula::kim, 3.0}, Bound{Formula::ikedo, 4.04},
+                          Bound{Formula::product_to_sum, 2.0}}) {
+        const AccuracyResult r = sweep_formula_exhaustive(b.formula, w, 2);
+        INFO(formula_name(b.formula) << ": worst " << r.worst_lsb << " rms " << r.rms_lsb());
+        REQUIRE(r.vectors == (std::uint64_t{1} << 24));
+        REQUIRE(r.worst_lsb <= b.worst + 1e-3);
+        REQUIRE(r.worst_lsb >= b.worst - 0.05);  // the figure in the docs is this run's
+    }
+    const AccuracyResult cart = sweep_formula_random(Formula::cartesian, w, 2000000, 1);
+    INFO("cart: worst " << cart.worst_lsb);
+    REQUIRE(cart.worst_lsb <= 2.03);
+}
+
+TEST_CASE("the Cartesian components are eq. (4) of the angles, quantized like PROM1",
+          "[formula]") {
+    const Widths w{12, 12};
+    const FormulaModel m(Formula::cartesian, w);
+    CHECK(m.cartesian(0, 0).z == 4095);  // cos 0 saturates as PROM1's word does
+    CHECK(m.cartesian(0, 0).x == 0);
+    CHECK(m.cartesian(1024, 0).y == 4095);  // alpha = 90 deg: straight up
+    CHECK(m.cartesian(2048, 0).z == -4095);
+    CHECK(m.cartesian(0, 1024).x == 4095);
+    CHECK(m.cartesian(512, 512).x == quantize_component(12, 0.5));
+    CHECK(quantize_component(12, -0.70710678) == -2896);
+}
+
+// ---------------------------------------------------------------- RTL
+
+namespace {
+
+template <class VModel, Formula F, int OneProm, int AngleW, int CosW, int Latency, int Clocks,
+          bool Cartesian = false>
+struct Block {
+    using Model = VModel;
+    static constexpr Formula formula = F;
+    static constexpr Widths widths{AngleW, CosW};
+    static constexpr int kLatency = Latency;
+    static constexpr int kClocksPerResult = Clocks;
+    static constexpr bool kCartesian = Cartesian;
+};
+using KimPipe = Block<Vstudy_kim_pipe_a12_c12, Formula::kim, 0, 12, 12, 4, 1>;
+using KimSeq = Block<Vstudy_kim_seq_a12_c12, Formula::kim, 1, 12, 12, 8, 5>;
+using IkedoPipe = Block<Vstudy_ikedo_pipe_a12_c12, Formula::ikedo, 0, 12, 12, 4, 1>;
+using IkedoSeq = Block<Vstudy_ikedo_seq_a12_c12, Formula::ikedo, 1, 12, 12, 7, 4>;
+using PtsPipe = Block<Vstudy_pts_pipe_a12_c12, Formula::product_to_sum, 0, 12, 12, 4, 1>;
+using PtsSeq = Block<Vstudy_pts_seq_a12_c12, Formula::product_to_sum, 1, 12, 12, 6, 3>;
+using PaperPipe = Block<Vstudy_paper_pipe_a12_c12, Formula::paper, 0, 12, 12, 4, 1>;
+using PaperSeq = Block<Vstudy_paper_seq_a12_c12, Formula::paper, 1, 12, 12, 6, 3>;
+using PaperFast = Block<Vstudy_paper_fast_a12_c12, Formula::paper, 0, 12, 12, 7, 1>;
+using Cart = Block<Vstudy_cart_a12_c12, Formula::cartesian, 0, 12, 12, 2, 1, true>;
+using KimPipe8 = Block<Vstudy_kim_pipe_a8_c8, Formula::kim, 0, 8, 8, 4, 1>;
+using IkedoPipe8 = Block<Vstudy_ikedo_pipe_a8_c8, Formula::ikedo, 0, 8, 8, 4, 1>;
+using PtsPipe8 = Block<Vstudy_pts_pipe_a8_c8, Formula::product_to_sum, 0, 8, 8, 4, 1>;
+using PaperPipe8 = Block<Vstudy_paper_pipe_a8_c8, Formula::paper, 0, 8, 8, 4, 1>;
+using PaperFast8 = Block<Vstudy_paper_fast_a8_c8, Formula::paper, 0, 8, 8, 7, 1>;
+
+template <class B>
+struct StudyBench {
+    FormulaModel model{B::formula, B::widths};
+    FormulaDut<typename B::Model, B::kCartesian> dut{model};
+
+    StreamReport run(VectorSource source, const StreamOptions& opt) {
+        return run_stream(dut, static_cast<NoCycleModel*>(nullptr), model, std::move(source), opt);
+    }
+};
+
+StreamOptions study_options(std::uint64_t seed, const std::string& what) {
+    StreamOptions o;
+    o.seed = seed;
+    o.context = what + ", seed " + std::to_string(seed) +
+                " (replay: POLARDOT_SEED=" + std::to_string(seed) + ")";
+    return o;
+}
+
+void require_clean(const StreamReport& r) {
+    std::string failures;
+    for (const auto& f : r.failures) failures += f + "\n";
+    INFO(failures);
+    REQUIRE(r.mismatches == 0);
+    REQUIRE(r.protocol_errors == 0);
+    REQUIRE(r.spurious == 0);
+    REQUIRE(r.lost == 0);
+    REQUIRE(r.results == r.vectors - r.dropped_by_reset);
+}
+
+}  // namespace
+
+#define POLARDOT_STUDY_12 KimPipe, KimSeq, IkedoPipe, IkedoSeq, PtsPipe, PtsSeq, PaperPipe, \
+                          PaperSeq, PaperFast, Cart
+
+TEMPLATE_TEST_CASE("study block: corners and 2*10^5 random, bit-exact, sustained throughput",
+                   "[study][rtl]", POLARDOT_STUDY_12) {
+    StudyBench<TestType> b;
+    const Widths w = TestType::widths;
+    const auto corners = corner_vectors(w);
+    require_clean(b.run(from_list(corners), study_options(1, "corners")));
+    const std::uint64_t seed = tb::test_seed(12);
+    const std::uint64_t n = 200000;
+    const std::uint64_t c0 = b.dut.clocks();
+    const auto r = b.run(random_source(w, n, seed), study_options(seed, "random"));
+    require_clean(r);
+    REQUIRE(r.results == n);
+    const std::uint64_t clocks = b.dut.clocks() - c0;
+    REQUIRE(clocks >= TestType::kClocksPerResult * n);
+    REQUIRE(clocks <= TestType::kClocksPerResult * n + TestType::kLatency + 1);
+}
+
+TEMPLATE_TEST_CASE("study block: latency of one vector", "[study][rtl]", POLARDOT_STUDY_12) {
+    StudyBench<TestType> b;
+    auto& dut = b.dut;
+    BlockInputs in{};
+    in.rst_n = true;
+    in.out_ready = true;
+    in.in_valid = true;
+    in.vector = {100, 200, 300, 400};
+    dut.set_inputs(in);
+    dut.eval();
+    REQUIRE(dut.in_ready());
+    dut.tick();  // clock 0: taken
+    in.in_valid = false;
+    int clock = 1;
+    for (; clock < 40; ++clock) {
+        dut.set_inputs(in);
+        dut.eval();
+        if (dut.out_valid()) break;
+        dut.tick();
+    }
+    REQUIRE(clock == TestType::kLatency);
+    REQUIRE(dut.dot() == b.model.dot(in.vector));
+}
+
+TEMPLATE_TEST_CASE("study block: bursty gaps and back-pressure, and a reset mid-stream",
+                   "[study][rtl][stall]", POLARDOT_STUDY_12) {
+    const Widths w = TestType::widths;
+    const std::uint64_t seed = tb::test_seed(34);
+    {
+        StudyBench<TestType> b;
+        auto opt = study_options(seed, "stalls 30%/40% in bursts of 4");
+        opt.stall_in = 0.3;
+        opt.stall_out = 0.4;
+        opt.mean_burst = 4.0;
+        const auto r = b.run(random_source(w, 50000, seed), opt);
+        require_clean(r);
+        REQUIRE(r.results == 50000);
+        REQUIRE(r.out_stall_clocks > 0);
+    }
+    for (std::uint64_t at : {3, 17, 1001}) {
+        StudyBench<TestType> b;
+        auto opt = study_options(seed + at, "reset at clock " + std::to_string(at));
+        opt.stall_out = 0.3;
+        opt.reset_at_clock = at;
+        const auto r = b.run(random_source(w, 2000, seed + at), opt);
+        require_clean(r);
+        REQUIRE(r.dropped_by_reset > 0);
+    }
+}
+
+TEMPLATE_TEST_CASE("study block: every input at 8/8 (beta_l = 0), bit-exact", "[study][rtl][exhaustive]",
+                   KimPipe8, IkedoPipe8, PtsPipe8, PaperPipe8, PaperFast8) {
+    StudyBench<TestType> b;
+    auto opt = study_options(0, "exhaustive 8/8");
+    opt.measure_error = false;
+    const auto r = b.run(exhaustive_source(TestType::widths, false, 0), opt);
+    require_clean(r);
+    REQUIRE(r.results == (1U << 24));
+}
+
+TEST_CASE("the study's checker catches a block that computes another formula", "[study][rtl]") {
+    // The Kim block checked against Ikedo's model must fail: the scoreboard
+    // compares every result.
+    FormulaModel ikedo(Formula::ikedo, Widths{12, 12});
+    FormulaDut<Vstudy_kim_pipe_a12_c12> dut(ikedo);
+    const auto r = run_stream(dut, static_cast<NoCycleModel*>(nullptr), ikedo,
+                              random_source(Widths{12, 12}, 2000, 9), study_options(9, "wrong model"));
+    REQUIRE(r.mismatches > 0);
+    REQUIRE(r.mismatches < 2000);  // most agree: the formulas differ by a few LSB
+}
