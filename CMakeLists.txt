@@ -313,6 +313,12 @@ if(BUILD_TESTING)
   set_tests_properties(fuzz.smoke_15s_per_target PROPERTIES TIMEOUT 600)
   add_test(NAME lint.clang_tidy COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/clang-tidy.sh ${CMAKE_BINARY_DIR})
   set_tests_properties(lint.clang_tidy PROPERTIES TIMEOUT 900)
+  # The cost study's report on a reduced set: three blocks without place and
+  # route, 10^6 random vectors; the committed docs/hardware.md must agree
+  # with it where the results are deterministic.
+  add_test(NAME report.quick_three_blocks
+    COMMAND bash -c "bash ${CMAKE_SOURCE_DIR}/synth/cost.sh --no-pnr --only pts_pipe --only paper_fast --only kim_seq --out ${CMAKE_BINARY_DIR}/report-test/cost && python3 ${CMAKE_SOURCE_DIR}/scripts/report.py --quick --check --build ${CMAKE_BINARY_DIR} --cost ${CMAKE_BINARY_DIR}/report-test/cost --out ${CMAKE_BINARY_DIR}/report-test/hardware.md --png ${CMAKE_BINARY_DIR}/report-test/hardware.png --against ${CMAKE_SOURCE_DIR}/docs/hardware.md")
+  set_tests_properties(report.quick_three_blocks PROPERTIES TIMEOUT 600)
   add_test(NAME synth.ice40_fig2_and_pipe
            COMMAND bash ${CMAKE_SOURCE_DIR}/synth/synth.sh --check
                    --out ${CMAKE_BINARY_DIR}/synth)

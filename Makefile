@@ -7,7 +7,7 @@ PROM    := $(BUILD)/polardot-prom
 SEED    ?= 1
 RANDOM_VECTORS ?= 100000
 
-.PHONY: help deps configure build test test-sanitize fuzz formal soak sim sim-sc wave wave-fst wave-png prom lint synth clean
+.PHONY: help deps configure build test test-sanitize fuzz formal soak sim sim-sc wave wave-fst wave-png prom lint synth report clean
 
 help:
 	@echo "polardot make targets:"
@@ -26,6 +26,8 @@ help:
 	@echo "  make prom    regenerate the PROM1 tables in rtl/prom/ from the golden model"
 	@echo "  make lint    verilator --lint-only -Wall on all RTL"
 	@echo "  make synth   Yosys synth_ice40 on the Fig. 2 block; resources and checks"
+	@echo "  make report  the cost study: every formula's block synthesized, placed and routed"
+	@echo "               (HX8K, UP5K), accuracy, chart -> docs/hardware.md (about 15 min)"
 	@echo "  make clean   remove $(BUILD)/"
 	@echo "Variables: BUILD=$(BUILD) JOBS=$(JOBS) SEED=$(SEED)"
 	@echo "sim and test install missing Debian packages first (as root; else they print the command)."
@@ -103,6 +105,13 @@ lint:
 
 synth:
 	@bash synth/synth.sh --out $(BUILD)/synth
+
+# The cost study (docs/hardware.md): synth/cost.sh on every block with place
+# and route, then the accuracy sweeps, the operation counts and the chart.
+report: build
+	bash synth/cost.sh --out $(BUILD)/cost --jobs $(JOBS)
+	python3 scripts/report.py --build $(BUILD) --cost $(BUILD)/cost \
+	  --out docs/hardware.md --png docs/hardware.png
 
 clean:
 	rm -rf $(BUILD)

@@ -4,7 +4,11 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 rtl="$root/rtl"
-common=("$rtl/polardot_rom.v" "$rtl/polardot_cos.v" "$rtl/polardot_combine.v")
+common=("$rtl/polardot_rom.v" "$rtl/polardot_cos.v" "$rtl/polardot_pipereg.v" "$rtl/polardot_mul.v"
+        "$rtl/polardot_combine.v")
+# The cost study's shell and arithmetic (docs/hardware.md).
+study=("$rtl/polardot_lookups.v" "$rtl/polardot_outstage.v" "$rtl/polardot_combine_kim.v"
+       "$rtl/polardot_combine_ikedo.v" "$rtl/polardot_combine_pts.v" "$rtl/polardot_combine_cart.v")
 status=0
 lint() {
   local what="$1"; shift
@@ -26,6 +30,22 @@ for set in 12:12 8:8 10:14; do
   lint "polardot_cos     ANGLE_W=$a COS_W=$c" "${common[@]}" --top-module polardot_cos \
        "${params[@]}" -GPROM_FILE="\"$prom\""
   lint "polardot_combine COS_W=$c" "${common[@]}" --top-module polardot_combine -GCOS_W="$c"
+  for stages in 1 2 3; do
+    for chunks in 1 2 3 4; do
+      lint "polardot_combine COS_W=$c STAGES=$stages MUL_CHUNKS=$chunks" "${common[@]}" \
+           --top-module polardot_combine -GCOS_W="$c" -GSTAGES=$stages -GMUL_CHUNKS=$chunks
+    done
+  done
+  for top in polardot_kim polardot_ikedo polardot_pts polardot_paper; do
+    for one in 0 1; do
+      lint "$top ONE_PROM=$one ANGLE_W=$a COS_W=$c" "${common[@]}" "${study[@]}" "$rtl/$top.v" \
+           --top-module $top "${params[@]}" -GONE_PROM=$one -GPROM_FILE="\"$prom\""
+    done
+  done
+  lint "polardot_paper_fast ANGLE_W=$a COS_W=$c" "${common[@]}" "${study[@]}" \
+       "$rtl/polardot_paper.v" "$rtl/polardot_paper_fast.v" --top-module polardot_paper_fast "${params[@]}" -GPROM_FILE="\"$prom\""
+  lint "polardot_cart COS_W=$c" "${common[@]}" "${study[@]}" "$rtl/polardot_cart.v" \
+       --top-module polardot_cart -GCOS_W="$c"
 done
 lint "polardot_rom" "$rtl/polardot_rom.v" --top-module polardot_rom
 exit $status

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "polardot/formulas.hpp"
 #include "polardot/golden.hpp"
 #include "polardot/sim/scoreboard.hpp"
 #include "polardot/sim/stimulus.hpp"
@@ -51,8 +52,13 @@ Run run_icarus(int design, const std::vector<AngleVector>& vectors, std::uint64_
         std::string(POLARDOT_IVERILOG) + " -g2005 -o '" + dir +
         "/tb.vvp' -Ptb_polardot.DESIGN=" + std::to_string(design) + " '-Ptb_polardot.PROM_FILE=\"" +
         rtl + "/prom/polardot_cos_a12_c12.hex\"' " + rtl + "/polardot_rom.v " + rtl +
-        "/polardot_cos.v " + rtl + "/polardot_combine.v " + rtl + "/polardot_fig2.v " + rtl +
-        "/polardot_pipe.v " + POLARDOT_ICARUS_TB + " > '" + dir + "/compile.log' 2>&1";
+        "/polardot_cos.v " + rtl + "/polardot_pipereg.v " + rtl + "/polardot_mul.v " + rtl +
+        "/polardot_combine.v " + rtl + "/polardot_fig2.v " + rtl + "/polardot_pipe.v " + rtl +
+        "/polardot_lookups.v " + rtl + "/polardot_outstage.v " + rtl +
+        "/polardot_combine_kim.v " + rtl + "/polardot_combine_ikedo.v " + rtl +
+        "/polardot_combine_pts.v " + rtl + "/polardot_kim.v " + rtl + "/polardot_ikedo.v " + rtl +
+        "/polardot_pts.v " + rtl + "/polardot_paper.v " + rtl + "/polardot_paper_fast.v " +
+        POLARDOT_ICARUS_TB + " > '" + dir + "/compile.log' 2>&1";
     Run r;
     if (tb::run_shell(compile) != 0) {
         r.log = "iverilog failed:\n" + tb::read_file(dir + "/compile.log");
@@ -76,12 +82,15 @@ Run run_icarus(int design, const std::vector<AngleVector>& vectors, std::uint64_
 }  // namespace
 
 namespace {
-void check_design(int design) {
+// design: DESIGN of tb_polardot.v; expected: the block's bit-exact model;
+// clocks_per_result: the block's best sustained rate.
+template <class Model>
+void check_design(int design, const Model& golden, std::uint64_t random_vectors,
+                  double clocks_per_result) {
     const Widths w{12, 12};
-    const GoldenModel golden(w);
     const std::uint64_t seed = tb::test_seed(2024);
     auto vectors = sim::corner_vectors(w);
-    for (const auto& v : sim::random_vectors(w, 100000, seed)) vectors.push_back(v);
+    for (const auto& v : sim::random_vectors(w, random_vectors, seed)) vectors.push_back(v);
     {
         CAPTURE(design, seed);
         const Run r = run_icarus(design, vectors, seed, 20, 35);
@@ -105,16 +114,34 @@ void check_design(int design) {
         }
         CHECK(mismatches == 0);
         const double clocks = std::stod(m[3]);
-        // seq: 3 clocks a result at best, pipe: 1; stalls only add.
-        CHECK(clocks >= (design == 0 ? 3.0 : 1.0) * static_cast<double>(vectors.size()));
+        // seq: one clock per lookup at best, pipe: 1; stalls only add.
+        CHECK(clocks >= clocks_per_result * static_cast<double>(vectors.size()));
     }
 }
 }  // namespace
 
 TEST_CASE("Icarus: seq (Fig. 2) agrees with the golden model under stalls, no X or Z") {
-    check_design(0);
+    check_design(0, GoldenModel(Widths{12, 12}), 100000, 3.0);
 }
 
 TEST_CASE("Icarus: pipe agrees with the golden model under stalls, no X or Z") {
-    check_design(1);
+    check_design(1, GoldenModel(Widths{12, 12}), 100000, 1.0);
+}
+
+TEST_CASE("Icarus: the cost study's polar blocks agree with their models under stalls") {
+    const Widths w{12, 12};
+    struct Study {
+        int design;
+        Formula formula;
+        double clocks_per_result;
+    };
+    for (const Study s : {Study{2, Formula::kim, 1}, Study{3, Formula::kim, 5},
+                          Study{4, Formula::ikedo, 1}, Study{5, Formula::ikedo, 4},
+                          Study{6, Formula::product_to_sum, 1}, Study{7, Formula::product_to_sum, 3},
+                          Study{8, Formula::paper, 1}, Study{9, Formula::paper, 3},
+                          Study{10, Formula::paper, 1}}) {
+        SECTION("design " + std::to_string(s.design) + " (" + formula_name(s.formula) + ")") {
+            check_design(s.design, FormulaModel(s.formula, w), 20000, s.clocks_per_result);
+        }
+    }
 }

@@ -1,13 +1,15 @@
 `timescale 1ns / 1ns
 `default_nettype none
-// tb_polardot: an Icarus Verilog testbench (no C++) for polardot_fig2 or
-// polardot_pipe.  It reads the vectors with $readmemh, drives them with
+// tb_polardot: an Icarus Verilog testbench (no C++) for polardot_fig2,
+// polardot_pipe or one of the cost study's polar blocks.  It reads the vectors with $readmemh, drives them with
 // valid/ready under random input gaps and output back-pressure, checks that
 // no output is X or Z after reset and that a stalled output holds, and
 // writes every result to a file for the C++ side to compare.
 //
 // Parameters (set with iverilog -P)
-//   DESIGN     0: polardot_fig2, 1: polardot_pipe
+//   DESIGN     0: polardot_fig2, 1: polardot_pipe, and the cost study's
+//              blocks: 2/3 polardot_kim ONE_PROM=0/1, 4/5 polardot_ikedo,
+//              6/7 polardot_pts, 8/9 polardot_paper, 10 polardot_paper_fast
 //   ANGLE_W    angle code width
 //   COS_W      cosine width
 //   PROM_FILE  absolute path of PROM1's table
@@ -37,6 +39,8 @@ module tb_polardot;
 
   always #5 clk = ~clk;
 
+`define POLARDOT_COMMA ,
+
   generate
     if (DESIGN == 0) begin : g_seq
       polardot_fig2 #(
@@ -56,6 +60,25 @@ module tb_polardot;
           .out_ready_i(out_ready),
           .dot_o(dot)
       );
+    end else if (DESIGN >= 2) begin : g_study
+`define POLARDOT_STUDY_DUT(NAME, MODULE, PARAMS) \
+      if (1) begin : NAME \
+        MODULE #(.ANGLE_W(ANGLE_W), .COS_W(COS_W), .PROM_FILE(PROM_FILE) PARAMS) u_dut ( \
+            .clk_i(clk), .rst_ni(rst_n), .in_valid_i(in_valid), .in_ready_o(in_ready), \
+            .alpha_n_i(alpha_n), .beta_n_i(beta_n), .alpha_l_i(alpha_l), .beta_l_i(beta_l), \
+            .out_valid_o(out_valid), .out_ready_i(out_ready), .dot_o(dot)); \
+      end
+      if (DESIGN == 2 || DESIGN == 3) begin : g_kim
+        `POLARDOT_STUDY_DUT(g_dut, polardot_kim, `POLARDOT_COMMA .ONE_PROM(DESIGN - 2))
+      end else if (DESIGN == 4 || DESIGN == 5) begin : g_ikedo
+        `POLARDOT_STUDY_DUT(g_dut, polardot_ikedo, `POLARDOT_COMMA .ONE_PROM(DESIGN - 4))
+      end else if (DESIGN == 6 || DESIGN == 7) begin : g_pts
+        `POLARDOT_STUDY_DUT(g_dut, polardot_pts, `POLARDOT_COMMA .ONE_PROM(DESIGN - 6))
+      end else if (DESIGN == 8 || DESIGN == 9) begin : g_paper
+        `POLARDOT_STUDY_DUT(g_dut, polardot_paper, `POLARDOT_COMMA .ONE_PROM(DESIGN - 8))
+      end else begin : g_paper_fast
+        `POLARDOT_STUDY_DUT(g_dut, polardot_paper_fast, )
+      end
     end else begin : g_pipe
       polardot_pipe #(
           .ANGLE_W(ANGLE_W),

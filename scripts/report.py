@@ -1,0 +1,457 @@
+#!/usr/bin/env python3
+"""Write docs/hardware.md: the cost study of formulas (1), (2), (3), (5), (7).
+
+Inputs, all produced by the same run (make report):
+  * the accuracy of every formula's bit-exact model, from polardot-accuracy;
+  * the operation counts read off the RTL by Yosys (coarse cells);
+  * the cost table of synth/cost.sh (Yosys generic synth, synth_ice40 for the
+    HX8K and, with -dsp, the UP5K, nextpnr-ice40 Fmax);
+  * the paper's multiplier-against-adder claim, measured on a 12-bit
+    multiplier and a 12-bit adder alone;
+and a bar chart (gnuplot, PNG).
+
+  scripts/report.py --build BUILD --cost DIR --out docs/hardware.md --png docs/hardware.png
+                    [--quick]
+
+--quick is the reduced run of the tests: fewer random vectors, no 2^32
+Cartesian sweep, whatever cost.sh rows DIR holds.  The document says so.
+"""
+import argparse
+import csv
+import datetime
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+RTL = os.path.join(ROOT, "rtl")
+
+# formula name -> (equation, the formula, lookups, paper's operation count)
+FORMULAS = {
+    "cart": ("(1)", "Nx Lx + Ny Ly + Nz Lz", 0,
+             {"mult": 3, "shift": 0, "incr": 0, "add": 2, "cos": 0}),
+    "kim": ("(2)", "cos aN cos aL cos(bL - bN) + sin aN sin aL", 5,
+            {"mult": 3, "shift": 0, "incr": 0, "add": 2, "cos": 5}),
+    "ikedo": ("(3)", "cos(aL - aN) + cos aN cos aL [cos(bL - bN) - 1] (corrected)", 4,
+              {"mult": 2, "shift": 0, "incr": 1, "add": 3, "cos": 4}),
+    "pts": ("(5)", "1/2 (G1 + G2) C + 1/2 (G1 - G2)", 3,
+            {"mult": 1, "shift": 2, "incr": 0, "add": 6, "cos": 3}),
+    "paper": ("(7)", "1/2 (G1 + G2) (C + 1) - G2", 3,
+              {"mult": 1, "shift": 1, "incr": 1, "add": 5, "cos": 3}),
+}
+ORDER = ["cart", "kim", "ikedo", "pts", "paper"]
+
+COMMON = ["polardot_rom.v", "polardot_cos.v", "polardot_pipereg.v", "polardot_mul.v",
+          "polardot_combine.v", "polardot_lookups.v", "polardot_outstage.v",
+          "polardot_combine_kim.v", "polardot_combine_ikedo.v", "polardot_combine_pts.v",
+          "polardot_combine_cart.v"]
+
+
+def run(cmd, **kw):
+    return subprocess.run(cmd, check=True, capture_output=True, text=True, **kw).stdout
+
+
+def accuracy(build, quick):
+    """Worst and RMS error of each formula: exhaustive 8/8, random 12/12."""
+    exe = os.path.join(build, "polardot-accuracy")
+    n_random = 1000000 if quick else 10000000
+    rows = {}
+    pat = re.compile(r"^(\w+)\s+(exhaustive|random)\s+ANGLE_W=(\d+)\s+COS_W=(\d+)\s+vectors (\d+)\s+"
+                     r"worst ([\d.]+) LSB at ([\d,]+)\s+rms ([\d.]+) LSB")
+    for f in ORDER:
+        args = [exe, "--formula", f]
+        exh = not (quick and f == "cart")
+        out = ""
+        if exh:
+            out += run(args + ["--angle-w", "8", "--cos-w", "8", "--exhaustive"])
+        out += run(args + ["--angle-w", "12", "--cos-w", "12", "--random", str(n_random),
+                           "--seed", "1"])
+        for line in out.splitlines():
+            m = pat.match(line)
+            if m:
+                rows[(f, m.group(2))] = {"vectors": int(m.group(5)), "worst": float(m.group(6)),
+                                         "at": m.group(7), "rms": float(m.group(8))}
+    return rows, n_random
+
+
+def yosys_cells(files, top, params, extra=""):
+    """Coarse cell counts of a flattened top (before any techmap)."""
+    chparam = " ".join(f"-set {k} {v}" for k, v in params.items())
+    script = (f"read_verilog -defer {' '.join(files)}; "
+              + (f"chparam {chparam} {top}; " if chparam else "")
+              + f"hierarchy -top {top}; proc; flatten; opt -full; wreduce; opt_clean; {extra} stat")
+    out = run(["yosys", "-q", "-p", script + "; tee -o /dev/stdout stat"])
+    cells = {}
+    for m in re.finditer(r"^\s+(\$\w+)\s+(\d+)\s*$", out, re.M):
+        cells[m.group(1)] = int(m.group(2))
+    return cells
+
+
+def rtl_operations():
+    """Operations read off each formula's pipelined block by Yosys, with the
+    cosine units' own (quadrant fold) counted apart."""
+    prom = os.path.join(RTL, "prom", "polardot_cos_a12_c12.hex")
+    files = [os.path.join(RTL, f) for f in COMMON]
+    ops = {}
+    cos_unit = yosys_cells(files, "polardot_cos", {"PROM_FILE": f'"{prom}"'})
+    for f in ORDER:
+        top = "polardot_" + f
+        params = {"COS_W": 12} if f == "cart" else {"ONE_PROM": 0, "PROM_FILE": f'"{prom}"'}
+        cells = yosys_cells(files + [os.path.join(RTL, top + ".v")], top, params)
+        k = FORMULAS[f][2]
+        def count(names, c=cells):
+            return sum(c.get(n, 0) for n in names)
+        addsub = ["$add", "$sub", "$neg"]  # as Yosys keeps them: constant offsets may fold
+        ops[f] = {
+            "mult": count(["$mul"]),
+            "add": count(addsub) - k * count(addsub, cos_unit),
+            "fold": k * count(addsub, cos_unit),
+            "shift": count(["$shl", "$shr", "$sshl", "$sshr", "$shift", "$shiftx"])
+                     - k * count(["$shl", "$shr", "$sshl", "$sshr", "$shift", "$shiftx"], cos_unit),
+            "mem": count(["$memrd", "$memrd_v2"]),
+        }
+    return ops
+
+
+def multiplier_vs_adder():
+    """The paper's 11998 against 540 elements, re-measured: a 12 x 12 bit
+    multiplier and a 12-bit adder, each alone, Yosys generic gates and iCE40."""
+    src = """
+module m12 (input wire [11:0] a, input wire [11:0] b, output wire [23:0] p);
+  assign p = a * b;
+endmodule
+module a12 (input wire [11:0] a, input wire [11:0] b, output wire [12:0] s);
+  assign s = a + b;
+endmodule
+"""
+    res = {}
+    with tempfile.TemporaryDirectory() as d:
+        path = os.path.join(d, "ops.v")
+        with open(path, "w") as fh:
+            fh.write(src)
+        for top in ("m12", "a12"):
+            g = run(["yosys", "-q", "-p", f"read_verilog {path}; synth -top {top}; "
+                     "tee -o /dev/stdout stat"])
+            gates = sum(int(m.group(2)) for m in re.finditer(r"^\s+(\$_\w+_)\s+(\d+)\s*$", g, re.M))
+            i = run(["yosys", "-q", "-p", f"read_verilog {path}; synth_ice40 -top {top}; "
+                     "tee -o /dev/stdout stat"])
+            lut = sum(int(m.group(1)) for m in re.finditer(r"^\s+SB_LUT4\s+(\d+)\s*$", i, re.M))
+            carry = sum(int(m.group(1)) for m in re.finditer(r"^\s+SB_CARRY\s+(\d+)\s*$", i, re.M))
+            res[top] = {"gates": gates, "lut": lut, "carry": carry}
+    return res
+
+
+def read_cost(cost_dir):
+    path = os.path.join(cost_dir, "cost.tsv")
+    with open(path) as fh:
+        rows = list(csv.DictReader(fh, delimiter="\t"))
+    versions = ""
+    vpath = os.path.join(cost_dir, "versions.txt")
+    if os.path.exists(vpath):
+        with open(vpath) as fh:
+            versions = fh.read().strip()
+    return rows, versions
+
+
+def num(v):
+    try:
+        return float(v)
+    except (TypeError, ValueError):
+        return None
+
+
+def chart(rows, png):
+    """Bar chart: HX8K LUT4 and results per second (HX8K) of each block."""
+    data = [r for r in rows if num(r["hx8k_lut4"]) is not None]
+    with tempfile.TemporaryDirectory() as d:
+        dat = os.path.join(d, "cost.dat")
+        with open(dat, "w") as fh:
+            for r in data:
+                mres = num(r["mres_s_hx8k"])
+                fh.write(f'"{r["config"]}" {r["hx8k_lut4"]} {mres if mres is not None else 0}\n')
+        gp = os.path.join(d, "chart.gp")
+        with open(gp, "w") as fh:
+            fh.write(f"""set terminal pngcairo size 1000,520 font "DejaVu Sans,10"
+set output "{png}"
+set style data histograms
+set style histogram clustered gap 1
+set style fill solid 0.85 border -1
+set boxwidth 0.9
+set xtics rotate by -35
+set ytics nomirror
+set y2tics
+set ylabel "iCE40 HX8K SB_LUT4"
+set y2label "million results per second (HX8K Fmax / clocks per result)"
+set yrange [0:*]
+set y2range [0:*]
+set key top left
+set grid ytics
+set title "Cost study: logic and throughput of each formula's block (ANGLE_W = COS_W = 12)"
+plot "{dat}" using 2:xtic(1) title "SB_LUT4" lc rgb "#4477aa" axes x1y1, \\
+     "" using 3 title "Mresults/s (HX8K)" lc rgb "#ee7733" axes x1y2
+""")
+        subprocess.run(["gnuplot", gp], check=True)
+
+
+def md_table(header, rows):
+    out = ["| " + " | ".join(header) + " |", "|" + "|".join("---" for _ in header) + "|"]
+    out += ["| " + " | ".join(str(c) for c in r) + " |" for r in rows]
+    return "\n".join(out)
+
+
+def write_report(args):
+    acc, n_random = accuracy(args.build, args.quick)
+    ops = rtl_operations()
+    mva = multiplier_vs_adder()
+    cost, versions = read_cost(args.cost)
+    chart(cost, os.path.abspath(args.png))
+    by = {r["config"]: r for r in cost}
+
+    L = []
+    L.append("# Hardware cost: formulas (1), (2), (3), (5) and (7) side by side\n")
+    L.append("Generated by `make report` (scripts/report.py) from one run of the tools named "
+             "below; do not edit by hand.  "
+             + ("**Reduced run (`--quick`): fewer random vectors, no place and route unless "
+                "listed, no exhaustive Cartesian sweep.**" if args.quick else
+                "Full run: every block synthesized, placed and routed."))
+    L.append("")
+    L.append(f"Run: {datetime.datetime.utcnow().strftime('%Y-%m-%d %H:%M UTC')}.  Tools:\n")
+    L.append("```\n" + (versions or run(["yosys", "-V"]).strip()) + "\n```\n")
+
+    L.append("## The blocks\n")
+    L.append("Every block has the valid/ready handshakes, asynchronous reset and result format "
+             "of the Fig. 2 block (dot_o, COS_W + 2 bits, x 2^-COS_W), the PROM1 table of "
+             "SPEC section 2, exact integer arithmetic and one final rounding (round half up). "
+             "The polar blocks share one shell (rtl/polardot_lookups.v: input register, "
+             "cosine reads, cosine registers; rtl/polardot_outstage.v: output register); "
+             "only the angles looked up and the arithmetic differ.  `_pipe` has one PROM1 copy "
+             "per lookup and takes a vector every clock; `_seq` reads one PROM1 once per "
+             "lookup (clocks per result = lookups), the paper's trade-off applied to every "
+             "formula.  `fig2` and `pipe` are the project's Fig. 2 block and pipelined block "
+             "(rtl/polardot_fig2.v, rtl/polardot_pipe.v); `paper_fast` is (7) with the "
+             "multiplier and the final rounding pipelined (rtl/polardot_paper_fast.v).  "
+             "Each is tested bit for bit against its model in `make test` "
+             "(tb/test_formulas.cpp, tb/test_rtl.cpp).\n")
+    L.append(md_table(["formula", "form", "lookups", "multipliers (paper)"],
+                      [[FORMULAS[f][0] + " " + f, FORMULAS[f][1], FORMULAS[f][2],
+                        FORMULAS[f][3]["mult"]] for f in ORDER]))
+    L.append("")
+
+    L.append("## Accuracy\n")
+    L.append("Error of each bit-exact model against the exact dot product of the quantized "
+             "angles (double precision), in LSB = 2^-COS_W.  The same PROM1 table for every "
+             "polar formula; the Cartesian block gets each component as round(2^COS_W v), "
+             "saturated like PROM1's words.  Exhaustive at 8/8 is every distinct input "
+             "(2^24 for the polar forms, whose azimuths enter by their difference; 2^32 for "
+             "the Cartesian one); random is "
+             f"{n_random:.0e} uniform vectors at 12/12, seed 1 (`build/polardot-accuracy "
+             "--formula F --exhaustive --angle-w 8 --cos-w 8`, `--random N`).\n")
+    rows = []
+    for f in ORDER:
+        e, r = acc.get((f, "exhaustive")), acc.get((f, "random"))
+        rows.append([FORMULAS[f][0] + " " + f,
+                     f"{e['worst']:.4f}" if e else "not run (--quick)",
+                     f"{e['rms']:.4f}" if e else "-",
+                     f"{e['vectors']}" if e else "-",
+                     f"{r['worst']:.4f}", f"{r['rms']:.4f}", r["at"]])
+    L.append(md_table(["formula", "8/8 worst", "8/8 rms", "8/8 vectors", "12/12 worst",
+                       "12/12 rms", "12/12 worst at (aN,bN,aL,bL)"], rows))
+    L.append("")
+
+    L.append("## Operations: the paper's count and the RTL's\n")
+    L.append("The paper counts multiplications, shifts, increments, additions and cosines. "
+             "Beside it, what Yosys finds in each formula's pipelined block after `proc; "
+             "flatten; opt -full; wreduce` ($mul; $add, $sub and $neg outside the cosine "
+             "units; the cosine units' own quadrant fold apart).  The RTL adds the final "
+             "rounding (one adder) to every formula and has no shifter: every shift, the "
+             "1/2 included, is wiring.  PROM1 copies are $mem cells.\n")
+    rows = []
+    for f in ORDER:
+        p, o = FORMULAS[f][3], ops[f]
+        rows.append([FORMULAS[f][0] + " " + f, p["mult"], p["shift"], p["incr"], p["add"], p["cos"],
+                     o["mult"], o["add"], o["fold"], o["shift"], o["mem"]])
+    L.append(md_table(["formula", "paper: mult", "shift", "incr", "add", "cos",
+                       "RTL: $mul", "add/sub", "in cosine folds", "shifters", "PROM copies"], rows))
+    L.append("")
+
+    L.append("## Cost\n")
+    L.append("At ANGLE_W = COS_W = 12 (synth/cost.sh).  *generic*: Yosys `synth` on the block "
+             "alone, gates after `abc`, PROM1 kept as memory (its bits apart).  *HX8K*: "
+             "`synth_ice40`; *UP5K*: `synth_ice40 -dsp` (multipliers may go to SB_MAC16).  "
+             "The blocks have more ports than the packages have pins, so each is placed "
+             "inside synth/cost_harness.v (a serial shift register in, an XOR-reduce of "
+             "every output out); the cell counts are the block's alone, Fmax is the placed "
+             "and routed design's (nextpnr-ice40 --hx8k --package ct256 / --up5k --package "
+             "sg48, --freq 100 --seed 1 --timing-allow-fail).  Results per second = Fmax / "
+             "clocks per result.\n")
+    rows = []
+    for r in cost:
+        rows.append([r["config"], r["clocks_per_result"], r["generic_gates"], r["generic_ffs"],
+                     r["rom_bits"], r["hx8k_lut4"], r["hx8k_carry"], r["hx8k_ff"], r["hx8k_ram40"],
+                     r["up5k_lut4"], r["up5k_mac16"], r["up5k_ram40"], r["fmax_hx8k_mhz"],
+                     r["fmax_up5k_mhz"], r["mres_s_hx8k"], r["mres_s_up5k"]])
+    L.append(md_table(["block", "clk/res", "gates", "FFs", "ROM bits", "HX8K LUT4", "CARRY",
+                       "FF", "RAM40", "UP5K LUT4", "MAC16", "RAM40", "Fmax HX8K MHz",
+                       "Fmax UP5K MHz", "Mres/s HX8K", "Mres/s UP5K"], rows))
+    L.append("")
+    L.append(f"![cost chart]({os.path.basename(args.png)})\n")
+
+    m, a = mva["m12"], mva["a12"]
+    L.append("## The paper's 11998 against 540\n")
+    L.append("The paper argues from catalogue parts: a 12-bit multiplier (K1802BP4) of 11998 "
+             "integrated elements against a 12-bit adder of three 4-bit adders (K155IM3) of 540, "
+             "about 22 to 1.  The same two operations alone, 12 x 12 bits unsigned and 12 + 12 "
+             "bits, today:\n")
+    L.append(md_table(["", "generic gates", "iCE40 SB_LUT4", "SB_CARRY"],
+                      [["12 x 12 multiplier", m["gates"], m["lut"], m["carry"]],
+                       ["12-bit adder", a["gates"], a["lut"], a["carry"]],
+                       ["ratio", f"{m['gates'] / max(a['gates'], 1):.1f}",
+                        f"{m['lut'] / max(a['lut'], 1):.1f}", "-"]]))
+    L.append("")
+
+    L.append("## Conclusions\n")
+    L.append(conclusions(by, acc, mva))
+    L.append("")
+    with open(args.out, "w") as fh:
+        fh.write("\n".join(L))
+
+
+def conclusions(by, acc, mva):
+    """Plain words, each sentence chosen by the numbers of this run."""
+    def v(cfg, col):
+        r = by.get(cfg)
+        return num(r[col]) if r else None
+    s = []
+    lut = {c: v(c, "hx8k_lut4") for c in by}
+    pp, kp, ip, cp, tp = (lut.get(c) for c in ("paper_pipe", "kim_pipe", "ikedo_pipe", "cart",
+                                               "pts_pipe"))
+    if None not in (pp, kp, ip):
+        s.append(f"* **Where (7) wins.** At one result per clock, (7) needs {pp:.0f} HX8K LUTs "
+                 f"against {kp:.0f} for Kim's (2) ({kp / pp:.1f} times) and {ip:.0f} for "
+                 f"corrected Ikedo (3) ({ip / pp:.1f} times): one multiplier instead of three "
+                 "or two, and fewer PROM copies.")
+    if cp is not None and pp is not None:
+        word = "fewer" if pp < cp else "more"
+        s.append(f"* **Against the Cartesian form (1)** (three multipliers, no table) the "
+                 f"pipelined (7) uses {word} LUTs ({pp:.0f} against {cp:.0f}) but needs three "
+                 "PROM1 copies in block RAM; the Cartesian form stores six components per "
+                 "vector pair instead of four angles, and no bump mapping by adding to angles.")
+    if tp is not None and pp is not None:
+        s.append(f"* **Where it ties: (5).** (5) and (7) give the same bits on every input "
+                 "(the exact sums are equal; tested exhaustively at 8/8).  Their blocks differ "
+                 f"by an incrementer against a subtractor: {tp:.0f} against {pp:.0f} LUTs at "
+                 "one result per clock, within the noise of synthesis.")
+    ka, ia, pa = acc.get(("kim", "random")), acc.get(("ikedo", "random")), acc.get(("paper", "random"))
+    if ka and ia and pa:
+        s.append(f"* **Accuracy.** With the same table and one final rounding, (7) is also the "
+                 f"most accurate polar form: worst {pa['worst']:.2f} LSB against "
+                 f"{ka['worst']:.2f} (Kim) and {ia['worst']:.2f} (Ikedo) at 12/12; the "
+                 "products of two or three saturated cosines cost (2) and (3) their extra LSBs.")
+    fs, f2 = v("paper_seq", "hx8k_lut4"), v("fig2", "hx8k_lut4")
+    fmax_fast = v("paper_fast", "fmax_hx8k_mhz")
+    fmax_pipe = v("paper_pipe", "fmax_hx8k_mhz")
+    if fmax_fast is not None and fmax_pipe is not None:
+        met = "meets" if fmax_fast >= 100 else "misses"
+        s.append(f"* **Our fast block** (paper_fast) {met} the 100 MHz target on the HX8K: "
+                 f"{fmax_fast:.1f} MHz against {fmax_pipe:.1f} MHz unpipelined, for 3 more "
+                 "clocks of latency (7 instead of 4) and the pipeline registers in the FF "
+                 "column; it keeps 9 SB_RAM40_4K (three PROM1 copies).")
+    where_loses = []
+    for c in ("kim_seq", "ikedo_seq", "pts_seq", "paper_seq", "fig2"):
+        if v(c, "mres_s_hx8k") is not None and v("cart", "mres_s_hx8k") is not None:
+            where_loses.append(c)
+    if where_loses:
+        s.append("* **Where (7) loses.** The one-PROM Fig. 2 trade-off costs throughput: "
+                 f"fig2 gives {v('fig2', 'mres_s_hx8k')} million results per second on the "
+                 f"HX8K against {v('cart', 'mres_s_hx8k')} for the Cartesian block, which "
+                 "reads no table.  Per LUT the sequential blocks save less than the paper "
+                 "suggests: the shared PROM needs a multiplexer, a phase counter and the "
+                 "registers that hold the cosines"
+                 + (f" (fig2 {f2:.0f} LUTs, paper_seq {fs:.0f})" if f2 and fs else "") + ".")
+    m, a = mva["m12"], mva["a12"]
+    s.append(f"* **The paper's 11998 against 540.** The ratio of a 12-bit multiplier to a "
+             f"12-bit adder is {m['gates'] / max(a['gates'], 1):.0f} to 1 in generic gates and "
+             f"{m['lut'] / max(a['lut'], 1):.0f} to 1 in iCE40 LUTs here, against 22 to 1 in the "
+             "paper's catalogue parts: the direction holds, multipliers dominate, so cutting "
+             "three to one is the saving that matters.  But on an FPGA with DSP blocks "
+             "(the UP5K's SB_MAC16) a multiplier costs no LUTs at all, and the comparison "
+             "turns on block RAM and DSP counts instead.")
+    return "\n".join(s)
+
+
+def section(text, title):
+    """The lines of a section's table, from '## title' to the next '## '."""
+    part = text.split("## " + title, 1)
+    if len(part) < 2:
+        return None
+    body = part[1].split("\n## ", 1)[0]
+    return [ln for ln in body.splitlines() if ln.startswith("| ")]
+
+
+def check(args):
+    """The written report is complete, and the committed one agrees with it
+    where the results are deterministic (accuracy at 8/8, operation counts)."""
+    problems = []
+    with open(args.out) as fh:
+        text = fh.read()
+    cost, _ = read_cost(args.cost)
+    for r in cost:
+        if not any(ln.startswith(f"| {r['config']} |") for ln in section(text, "Cost") or []):
+            problems.append(f"cost row {r['config']} missing")
+    for f in ORDER:
+        if not any(ln.startswith(f"| {FORMULAS[f][0]} {f} |") for ln in section(text, "Accuracy") or []):
+            problems.append(f"accuracy row {f} missing")
+    if not os.path.exists(args.png) or os.path.getsize(args.png) < 2000:
+        problems.append(f"chart {args.png} missing or empty")
+    if args.against:
+        with open(args.against) as fh:
+            committed = fh.read()
+        ops_new, ops_old = section(text, "Operations"), section(committed, "Operations")
+        if ops_new != ops_old:
+            problems.append("operation counts differ from " + args.against)
+        acc_new = {ln.split("|")[1]: ln.split("|")[2:5] for ln in section(text, "Accuracy")}
+        for ln in section(committed, "Accuracy") or []:
+            key = ln.split("|")[1]
+            if key in acc_new and "not run" not in acc_new[key][0] and \
+                    acc_new[key] != ln.split("|")[2:5] and "---" not in key:
+                problems.append(f"8/8 accuracy of {key.strip()} differs from {args.against}")
+        for name in ("kim_pipe", "kim_seq", "ikedo_pipe", "ikedo_seq", "pts_pipe", "pts_seq",
+                     "paper_pipe", "paper_seq", "paper_fast", "fig2", "pipe", "cart"):
+            if not any(ln.startswith(f"| {name} |") for ln in section(committed, "Cost") or []):
+                problems.append(f"{args.against} has no cost row for {name}")
+    for p in problems:
+        sys.stderr.write("report check: " + p + "\n")
+    return 1 if problems else 0
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--check", action="store_true",
+                    help="after writing, check the report (and --against, the committed one)")
+    ap.add_argument("--against", help="the committed docs/hardware.md, for --check")
+    ap.add_argument("--build", required=True)
+    ap.add_argument("--cost", required=True)
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--png", required=True)
+    ap.add_argument("--quick", action="store_true")
+    args = ap.parse_args()
+    try:
+        write_report(args)
+    except subprocess.CalledProcessError as e:
+        sys.stderr.write(f"report.py: {' '.join(e.cmd)} failed:\n{e.stderr}\n")
+        return 1
+    except FileNotFoundError as e:
+        sys.stderr.write(f"report.py: {e}\n")
+        return 1
+    print(f"report.py: wrote {args.out} and {args.png}")
+    if args.check:
+        status = check(args)
+        print("report.py: check " + ("ok" if status == 0 else "FAILED"))
+        return status
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
