@@ -71,7 +71,8 @@ add_library(polardot_golden STATIC
     golden/src/fig2_cycle_model.cpp
     golden/src/pipe_cycle_model.cpp
     golden/src/accuracy.cpp
-    golden/src/formulas.cpp)
+    golden/src/formulas.cpp
+    golden/src/study_cycle_model.cpp)
 target_include_directories(polardot_golden PUBLIC golden/include)
 target_link_libraries(polardot_golden PUBLIC Threads::Threads PRIVATE polardot_warnings)
 

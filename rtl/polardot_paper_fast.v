@@ -30,8 +30,8 @@ module polardot_paper_fast #(
     output wire signed [ COS_W+1:0] dot_o
 );
 
-  localparam integer STAGES = 3;  // register stages in the arithmetic
-  localparam integer MUL_CHUNKS = 2;  // slices of MUL1
+  localparam integer STAGES = 2;  // register stages in the arithmetic
+  localparam integer MUL_CHUNKS = 3;  // slices of MUL1
 
   polardot_paper #(
       .ANGLE_W   (ANGLE_W),

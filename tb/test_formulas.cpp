@@ -5,12 +5,15 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <memory>
 #include <random>
+#include <type_traits>
 
 #include "polardot/accuracy.hpp"
 #include "polardot/formulas.hpp"
 #include "polardot/golden.hpp"
 #include "polardot/reference.hpp"
+#include "polardot/study_cycle_model.hpp"
 #include "polardot/sim/formula_dut.hpp"
 #include "polardot/sim/stimulus.hpp"
 #include "polardot/sim/stream.hpp"
@@ -153,39 +156,57 @@ TEST_CASE("the Cartesian components are eq. (4) of the angles, quantized like PR
 
 namespace {
 
+// A block of the study: its Verilated class, formula, mode, widths, the
+// latency and rate its header documents, and the probe of its registers.
 template <class VModel, Formula F, int OneProm, int AngleW, int CosW, int Latency, int Clocks,
-          bool Cartesian = false>
+          template <int, bool, int> class ProbeT = KimProbe, int Stages = 0, bool Cartesian = false>
 struct Block {
     using Model = VModel;
     static constexpr Formula formula = F;
+    static constexpr bool kOneProm = OneProm != 0;
+    static constexpr int kStages = Stages;
     static constexpr Widths widths{AngleW, CosW};
     static constexpr int kLatency = Latency;
     static constexpr int kClocksPerResult = Clocks;
     static constexpr bool kCartesian = Cartesian;
+    using Probe = std::conditional_t<Cartesian, NoProbe,
+                                     ProbeT<formula_lookups(F), OneProm != 0, Stages>>;
 };
-using KimPipe = Block<Vstudy_kim_pipe_a12_c12, Formula::kim, 0, 12, 12, 4, 1>;
-using KimSeq = Block<Vstudy_kim_seq_a12_c12, Formula::kim, 1, 12, 12, 8, 5>;
-using IkedoPipe = Block<Vstudy_ikedo_pipe_a12_c12, Formula::ikedo, 0, 12, 12, 4, 1>;
-using IkedoSeq = Block<Vstudy_ikedo_seq_a12_c12, Formula::ikedo, 1, 12, 12, 7, 4>;
-using PtsPipe = Block<Vstudy_pts_pipe_a12_c12, Formula::product_to_sum, 0, 12, 12, 4, 1>;
-using PtsSeq = Block<Vstudy_pts_seq_a12_c12, Formula::product_to_sum, 1, 12, 12, 6, 3>;
-using PaperPipe = Block<Vstudy_paper_pipe_a12_c12, Formula::paper, 0, 12, 12, 4, 1>;
-using PaperSeq = Block<Vstudy_paper_seq_a12_c12, Formula::paper, 1, 12, 12, 6, 3>;
-using PaperFast = Block<Vstudy_paper_fast_a12_c12, Formula::paper, 0, 12, 12, 7, 1>;
-using Cart = Block<Vstudy_cart_a12_c12, Formula::cartesian, 0, 12, 12, 2, 1, true>;
-using KimPipe8 = Block<Vstudy_kim_pipe_a8_c8, Formula::kim, 0, 8, 8, 4, 1>;
-using IkedoPipe8 = Block<Vstudy_ikedo_pipe_a8_c8, Formula::ikedo, 0, 8, 8, 4, 1>;
-using PtsPipe8 = Block<Vstudy_pts_pipe_a8_c8, Formula::product_to_sum, 0, 8, 8, 4, 1>;
-using PaperPipe8 = Block<Vstudy_paper_pipe_a8_c8, Formula::paper, 0, 8, 8, 4, 1>;
-using PaperFast8 = Block<Vstudy_paper_fast_a8_c8, Formula::paper, 0, 8, 8, 7, 1>;
+// The fast block's STAGES, as rtl/polardot_paper_fast.v sets it.
+constexpr int kFastStages = 2;
+using KimPipe = Block<Vstudy_kim_pipe_a12_c12, Formula::kim, 0, 12, 12, 4, 1, KimProbe>;
+using KimSeq = Block<Vstudy_kim_seq_a12_c12, Formula::kim, 1, 12, 12, 8, 5, KimProbe>;
+using IkedoPipe = Block<Vstudy_ikedo_pipe_a12_c12, Formula::ikedo, 0, 12, 12, 4, 1, IkedoProbe>;
+using IkedoSeq = Block<Vstudy_ikedo_seq_a12_c12, Formula::ikedo, 1, 12, 12, 7, 4, IkedoProbe>;
+using PtsPipe = Block<Vstudy_pts_pipe_a12_c12, Formula::product_to_sum, 0, 12, 12, 4, 1, PtsProbe>;
+using PtsSeq = Block<Vstudy_pts_seq_a12_c12, Formula::product_to_sum, 1, 12, 12, 6, 3, PtsProbe>;
+using PaperPipe = Block<Vstudy_paper_pipe_a12_c12, Formula::paper, 0, 12, 12, 4, 1, PaperProbe>;
+using PaperSeq = Block<Vstudy_paper_seq_a12_c12, Formula::paper, 1, 12, 12, 6, 3, PaperProbe>;
+using PaperFast = Block<Vstudy_paper_fast_a12_c12, Formula::paper, 0, 12, 12, 4 + kFastStages, 1,
+                        PaperFastProbe, kFastStages>;
+using Cart = Block<Vstudy_cart_a12_c12, Formula::cartesian, 0, 12, 12, 2, 1, KimProbe, 0, true>;
+using KimPipe8 = Block<Vstudy_kim_pipe_a8_c8, Formula::kim, 0, 8, 8, 4, 1, KimProbe>;
+using IkedoPipe8 = Block<Vstudy_ikedo_pipe_a8_c8, Formula::ikedo, 0, 8, 8, 4, 1, IkedoProbe>;
+using PtsPipe8 = Block<Vstudy_pts_pipe_a8_c8, Formula::product_to_sum, 0, 8, 8, 4, 1, PtsProbe>;
+using PaperPipe8 = Block<Vstudy_paper_pipe_a8_c8, Formula::paper, 0, 8, 8, 4, 1, PaperProbe>;
+using PaperFast8 = Block<Vstudy_paper_fast_a8_c8, Formula::paper, 0, 8, 8, 4 + kFastStages, 1,
+                         PaperFastProbe, kFastStages>;
 
+// The block, its formula model and, for the polar blocks, the cycle model
+// of the shell, compared with the registers on every clock.
 template <class B>
 struct StudyBench {
     FormulaModel model{B::formula, B::widths};
-    FormulaDut<typename B::Model, B::kCartesian> dut{model};
+    FormulaDut<typename B::Model, B::kCartesian, typename B::Probe> dut{model};
+    std::unique_ptr<StudyCycleModel> cycle =
+        B::kCartesian ? nullptr : std::make_unique<StudyCycleModel>(model, B::kOneProm, B::kStages);
 
     StreamReport run(VectorSource source, const StreamOptions& opt) {
-        return run_stream(dut, static_cast<NoCycleModel*>(nullptr), model, std::move(source), opt);
+        if constexpr (B::kCartesian) {
+            return run_stream(dut, static_cast<NoCycleModel*>(nullptr), model, std::move(source), opt);
+        } else {
+            return run_stream(dut, cycle.get(), model, std::move(source), opt);
+        }
     }
 };
 
@@ -202,6 +223,7 @@ void require_clean(const StreamReport& r) {
     for (const auto& f : r.failures) failures += f + "\n";
     INFO(failures);
     REQUIRE(r.mismatches == 0);
+    REQUIRE(r.cycle_mismatches == 0);
     REQUIRE(r.protocol_errors == 0);
     REQUIRE(r.spurious == 0);
     REQUIRE(r.lost == 0);
@@ -231,6 +253,11 @@ TEMPLATE_TEST_CASE("study block: corners and 2*10^5 random, bit-exact, sustained
 }
 
 TEMPLATE_TEST_CASE("study block: latency of one vector", "[study][rtl]", POLARDOT_STUDY_12) {
+    if constexpr (!TestType::kCartesian) {
+        StudyBench<TestType> b;
+        REQUIRE(b.cycle->latency() == TestType::kLatency);
+        REQUIRE(b.cycle->clocks_per_result() == TestType::kClocksPerResult);
+    }
     StudyBench<TestType> b;
     auto& dut = b.dut;
     BlockInputs in{};
@@ -288,6 +315,19 @@ TEMPLATE_TEST_CASE("study block: every input at 8/8 (beta_l = 0), bit-exact", "[
     const auto r = b.run(exhaustive_source(TestType::widths, false, 0), opt);
     require_clean(r);
     REQUIRE(r.results == (1U << 24));
+}
+
+TEST_CASE("the study's cycle model catches a register that differs", "[study][rtl]") {
+    // The Kim block's registers against a cycle model of the Ikedo block:
+    // the cosine registers differ on the first vector.
+    FormulaModel kim(Formula::kim, Widths{12, 12});
+    FormulaModel ikedo(Formula::ikedo, Widths{12, 12});
+    FormulaDut<Vstudy_kim_pipe_a12_c12, false, KimProbe<5, false, 0>> dut(kim);
+    StudyCycleModel wrong(ikedo, false, 0);
+    const auto r = run_stream(dut, &wrong, kim, random_source(Widths{12, 12}, 100, 9),
+                              study_options(9, "wrong cycle model"));
+    REQUIRE(r.mismatches == 0);
+    REQUIRE(r.cycle_mismatches > 0);
 }
 
 TEST_CASE("the study's checker catches a block that computes another formula", "[study][rtl]") {

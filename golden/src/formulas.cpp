@@ -36,28 +36,6 @@ std::optional<Formula> parse_formula(const std::string& name) {
     return std::nullopt;
 }
 
-int formula_lookups(Formula f) {
-    switch (f) {
-        case Formula::cartesian: return 0;
-        case Formula::kim: return 5;
-        case Formula::ikedo: return 4;
-        case Formula::product_to_sum:
-        case Formula::paper: return 3;
-    }
-    return 0;
-}
-
-int formula_multipliers(Formula f) {
-    switch (f) {
-        case Formula::cartesian:
-        case Formula::kim: return 3;
-        case Formula::ikedo: return 2;
-        case Formula::product_to_sum:
-        case Formula::paper: return 1;
-    }
-    return 0;
-}
-
 std::int32_t quantize_component(int cos_w, double value) {
     const double limit = std::ldexp(1.0, cos_w) - 1.0;
     const double magnitude = std::min(std::round(std::ldexp(std::fabs(value), cos_w)), limit);
@@ -134,32 +112,46 @@ CartesianVector FormulaModel::cartesian(std::uint32_t alpha, std::uint32_t beta)
     return quantized(alpha, beta);
 }
 
-std::int32_t FormulaModel::dot(const AngleVector& v) const {
-    const Widths& w = widths();
-    const std::uint32_t m = w.angle_mask();
-    const std::uint32_t quarter = w.quarter();
-    const CosTable& t = table_;
+FormulaModel::Lookups FormulaModel::lookup_angles(const AngleVector& v) const {
+    const std::uint32_t m = widths().angle_mask();
+    const std::uint32_t quarter = widths().quarter();
     switch (formula_) {
-        case Formula::cartesian:
-            return cartesian_dot(w.cos_w, cartesian(v.alpha_n, v.beta_n),
-                                 cartesian(v.alpha_l, v.beta_l));
-        case Formula::kim:
-            return kim_dot(w.cos_w, t.cos(v.alpha_n), t.cos(v.alpha_l),
-                           t.cos((v.alpha_n - quarter) & m), t.cos((v.alpha_l - quarter) & m),
-                           t.cos((v.beta_l - v.beta_n) & m));
-        case Formula::ikedo:
-            return ikedo_dot(w.cos_w, t.cos((v.alpha_l - v.alpha_n) & m), t.cos(v.alpha_n),
-                             t.cos(v.alpha_l), t.cos((v.beta_l - v.beta_n) & m));
+        case Formula::kim:  // cos aN, cos aL, sin aN, sin aL, cos(bL - bN)
+            return {v.alpha_n, v.alpha_l, (v.alpha_n - quarter) & m, (v.alpha_l - quarter) & m,
+                    (v.beta_l - v.beta_n) & m};
+        case Formula::ikedo:  // cos(aL - aN), cos aN, cos aL, cos(bL - bN)
+            return {(v.alpha_l - v.alpha_n) & m, v.alpha_n, v.alpha_l, (v.beta_l - v.beta_n) & m, 0};
         case Formula::product_to_sum:
-            return product_to_sum_dot(w.cos_w, t.cos((v.alpha_n - v.alpha_l) & m),
-                                      t.cos((v.alpha_n + v.alpha_l) & m),
-                                      t.cos((v.beta_n - v.beta_l) & m));
-        case Formula::paper:
-            return combine_dot(w.cos_w, t.cos((v.alpha_n - v.alpha_l) & m),
-                               t.cos((v.alpha_n + v.alpha_l) & m),
-                               t.cos((v.beta_n - v.beta_l) & m));
+        case Formula::paper:  // SUM1 (G2), SUM2 (G1), SUM3 (C)
+            return {(v.alpha_n + v.alpha_l) & m, (v.alpha_n - v.alpha_l) & m,
+                    (v.beta_n - v.beta_l) & m, 0, 0};
+        case Formula::cartesian: break;
     }
-    return 0;
+    throw std::logic_error("FormulaModel::lookup_angles on the Cartesian formula");
+}
+
+std::int32_t FormulaModel::combine(const std::int32_t* c) const {
+    const int w = widths().cos_w;
+    switch (formula_) {
+        case Formula::kim: return kim_dot(w, c[0], c[1], c[2], c[3], c[4]);
+        case Formula::ikedo: return ikedo_dot(w, c[0], c[1], c[2], c[3]);
+        case Formula::product_to_sum: return product_to_sum_dot(w, c[1], c[0], c[2]);
+        case Formula::paper: return combine_dot(w, c[1], c[0], c[2]);
+        case Formula::cartesian: break;
+    }
+    throw std::logic_error("FormulaModel::combine on the Cartesian formula");
+}
+
+std::int32_t FormulaModel::dot(const AngleVector& v) const {
+    if (formula_ == Formula::cartesian) {
+        return cartesian_dot(widths().cos_w, cartesian(v.alpha_n, v.beta_n),
+                             cartesian(v.alpha_l, v.beta_l));
+    }
+    const Lookups angles = lookup_angles(v);
+    std::int32_t cos[5] = {};
+    const int lookups = formula_lookups(formula_);
+    for (int k = 0; k < lookups; ++k) cos[k] = table_.cos(angles[k]);
+    return combine(cos);
 }
 
 }  // namespace polardot

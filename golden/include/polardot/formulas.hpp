@@ -27,8 +27,27 @@ inline constexpr std::array<Formula, 5> kFormulas{Formula::cartesian, Formula::k
 const char* formula_name(Formula f);
 const char* formula_equation(Formula f);  // "(1)", "(2)", ...
 std::optional<Formula> parse_formula(const std::string& name);
-int formula_lookups(Formula f);      // cosine reads per result (0 for Cartesian)
-int formula_multipliers(Formula f);  // multipliers in the arithmetic
+// Cosine reads per result (0 for Cartesian) and multipliers in the arithmetic.
+constexpr int formula_lookups(Formula f) {
+    switch (f) {
+        case Formula::cartesian: return 0;
+        case Formula::kim: return 5;
+        case Formula::ikedo: return 4;
+        case Formula::product_to_sum:
+        case Formula::paper: return 3;
+    }
+    return 0;
+}
+constexpr int formula_multipliers(Formula f) {
+    switch (f) {
+        case Formula::cartesian:
+        case Formula::kim: return 3;
+        case Formula::ikedo: return 2;
+        case Formula::product_to_sum:
+        case Formula::paper: return 1;
+    }
+    return 0;
+}
 
 // A unit vector as three signed components, (cos_w + 1) bits, x 2^-cos_w:
 // each is round(2^cos_w v) with the magnitude saturated at 2^cos_w - 1,
@@ -60,6 +79,14 @@ public:
 
     // eq. (4) from angle codes, quantized: (cos a sin b, sin a, cos a cos b).
     CartesianVector cartesian(std::uint32_t alpha, std::uint32_t beta) const;
+
+    // The polar blocks' two halves, in the order of their addr_i and cos_q
+    // (rtl/polardot_kim.v etc.): the angle codes looked up (the first
+    // formula_lookups() entries), and the arithmetic on the cosines read.
+    using Lookups = std::array<std::uint32_t, 5>;
+    Lookups lookup_angles(const AngleVector& v) const;
+    std::int32_t combine(const std::int32_t* cos) const;
+    const CosTable& table() const { return table_; }
 
 private:
     CartesianVector quantized(std::uint32_t alpha, std::uint32_t beta) const;

@@ -1,0 +1,62 @@
+// Cycle model of the cost study's polar blocks (polardot_kim, polardot_ikedo,
+// polardot_pts, polardot_paper, polardot_paper_fast): the registers of the
+// shared shell, rtl/polardot_lookups.v (either mode) and
+// rtl/polardot_outstage.v (with STAGES arithmetic stages), one call per
+// rising edge.  The formula enters through FormulaModel::lookup_angles() and
+// FormulaModel::combine().
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "polardot/fig2_cycle_model.hpp"  // BlockInputs
+#include "polardot/formulas.hpp"
+
+namespace polardot {
+
+struct StudyRegisters {
+    std::uint64_t held = 0;  // {aN, bN, aL, bL}, ANGLE_W bits each, aN on top
+    // ONE_PROM = 0: valid bits of held_q, the PROM reads and cos_q.
+    bool valid1 = false, valid2 = false, valid3 = false;
+    // ONE_PROM = 1: the read sequencer.
+    bool busy = false;
+    std::uint32_t phase = 0;
+    bool rd_valid = false;
+    std::uint32_t rd_idx = 0;
+    bool set_valid = false;
+    std::array<std::int32_t, 5> cos{};  // cos_q, in the order of the lookups
+    std::uint32_t stage_valid = 0;      // bit j-1: arithmetic stage j
+    bool out_valid = false;
+    std::int32_t dot = 0;
+};
+bool operator==(const StudyRegisters& a, const StudyRegisters& b);
+std::string describe(const StudyRegisters& r);
+
+class StudyCycleModel {
+public:
+    StudyCycleModel(const FormulaModel& formula, bool one_prom, int stages);
+
+    bool in_ready(bool out_ready) const;
+    const StudyRegisters& registers() const { return regs_; }
+    void step(const BlockInputs& in);
+
+    // Latency (vector taken in clock 0, on dot_o from this clock) and
+    // clocks per result without stalls.
+    int latency() const;
+    int clocks_per_result() const { return one_prom_ ? lookups_ : 1; }
+
+private:
+    bool take(bool out_ready) const;  // the arithmetic takes cos_q this edge
+    std::uint32_t address(std::uint64_t held, int k) const;  // angle code of lookup k
+
+    const FormulaModel& formula_;
+    bool one_prom_;
+    int stages_;
+    int lookups_;
+    StudyRegisters regs_{};
+    std::array<std::int32_t, 5> prom_{};       // PROM1 output registers (no reset, as in the RTL)
+    std::array<std::int32_t, 4> stage_dot_{};  // result carried by each arithmetic stage
+};
+
+}  // namespace polardot
