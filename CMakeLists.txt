@@ -318,7 +318,7 @@ if(BUILD_TESTING)
   # route, 10^6 random vectors; the committed docs/hardware.md must agree
   # with it where the results are deterministic.
   add_test(NAME report.quick_three_blocks
-    COMMAND bash -c "bash ${CMAKE_SOURCE_DIR}/synth/cost.sh --no-pnr --only pts_pipe --only paper_fast --only kim_seq --out ${CMAKE_BINARY_DIR}/report-test/cost && python3 ${CMAKE_SOURCE_DIR}/scripts/report.py --quick --check --build ${CMAKE_BINARY_DIR} --cost ${CMAKE_BINARY_DIR}/report-test/cost --out ${CMAKE_BINARY_DIR}/report-test/hardware.md --png ${CMAKE_BINARY_DIR}/report-test/hardware.png --against ${CMAKE_SOURCE_DIR}/docs/hardware.md")
+    COMMAND bash -c "bash ${CMAKE_SOURCE_DIR}/synth/cost.sh --no-pnr --only pts_pipe --only paper_fast --only kim_seq --out ${CMAKE_BINARY_DIR}/report-test/cost && python3 ${CMAKE_SOURCE_DIR}/scripts/report.py --quick --check --seeds 0 --build ${CMAKE_BINARY_DIR} --cost ${CMAKE_BINARY_DIR}/report-test/cost --out ${CMAKE_BINARY_DIR}/report-test/hardware.md --png ${CMAKE_BINARY_DIR}/report-test/hardware.png --against ${CMAKE_SOURCE_DIR}/docs/hardware.md")
   set_tests_properties(report.quick_three_blocks PROPERTIES TIMEOUT 600)
   add_test(NAME synth.ice40_fig2_and_pipe
            COMMAND bash ${CMAKE_SOURCE_DIR}/synth/synth.sh --check

@@ -110,7 +110,8 @@ synth:
 # and route, then the accuracy sweeps, the operation counts and the chart.
 report: build
 	bash synth/cost.sh --out $(BUILD)/cost --jobs $(JOBS)
-	python3 scripts/report.py --build $(BUILD) --cost $(BUILD)/cost \
+	bash synth/cost.sh --sweep --out $(BUILD)/cost-sweep --jobs $(JOBS)
+	python3 scripts/report.py --build $(BUILD) --cost $(BUILD)/cost --sweep $(BUILD)/cost-sweep \
 	  --out docs/hardware.md --png docs/hardware.png
 
 clean:

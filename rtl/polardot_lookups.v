@@ -132,7 +132,12 @@ module polardot_lookups #(
       assign in_ready_o  = !busy_q || last_issue;
       assign cos_valid_o = set_valid_q;
 
-      wire [ANGLE_W-1:0] mx1 = addr_i[phase_q*ANGLE_W+:ANGLE_W];  // ANGLE_W bits: the angle read now
+      reg [ANGLE_W-1:0] mx1;  // ANGLE_W bits: the angle read now
+      always @(*) begin : p_mx1
+        integer j;
+        mx1 = addr_i[0+:ANGLE_W];
+        for (j = 1; j < LOOKUPS; j = j + 1) if (phase_q == j[PH_W-1:0]) mx1 = addr_i[j*ANGLE_W+:ANGLE_W];
+      end
       wire signed [COS_W:0] rd;  // COS_W+1 bits signed, x 2^-COS_W
 
       polardot_cos #(
@@ -160,7 +165,10 @@ module polardot_lookups #(
             rd_valid_q  <= issue;
             rd_idx_q    <= phase_q;
             set_valid_q <= rd_valid_q && (rd_idx_q == last);
-            if (rd_valid_q) cos_q[rd_idx_q*CW+:CW] <= rd;
+            if (rd_valid_q) begin : p_wr
+              integer j;
+              for (j = 0; j < LOOKUPS; j = j + 1) if (rd_idx_q == j[PH_W-1:0]) cos_q[j*CW+:CW] <= rd;
+            end
             if (issue) phase_q <= (phase_q == last) ? {PH_W{1'b0}} : phase_q + 1'b1;
           end
           if (last_issue) busy_q <= 1'b0;

@@ -37,33 +37,42 @@ module polardot_mul #(
   localparam integer SL_W = (B_W + CHUNKS - 1) / CHUNKS;  // bits of a low slice
   localparam integer TOP_W = B_W - (CHUNKS - 1) * SL_W;  // bits of the top slice (signed)
 
-  wire [CHUNKS*P_W-1:0] pp;  // CHUNKS partial products, P_W bits signed each, aligned
-  wire [CHUNKS*P_W-1:0] pp_q;  // the same after the optional register
+  wire [CHUNKS*P_W-1:0] pp_q;  // CHUNKS partial products after the optional register, aligned
 
+  // Each partial product is registered at its natural width (no sign copies
+  // in the register: Yosys 0.23 ice40_dsp packs such a register into
+  // SB_MAC16 and leaves the copies undriven), then sign-extended and shifted.
   genvar k;
   generate
     for (k = 0; k < CHUNKS; k = k + 1) begin : g_slice
+      localparam integer S_W = (k == CHUNKS - 1) ? TOP_W : SL_W + 1;  // slice bits (signed)
+      localparam integer N_W = A_W + S_W;  // natural product width
+      wire signed [S_W-1:0] slice;
       if (k == CHUNKS - 1) begin : g_top
-        wire signed [TOP_W-1:0] slice = b_i[B_W-1:k*SL_W];  // TOP_W bits signed, x 2^(k SL_W)
-        wire signed [P_W-1:0] part = a_i * slice;  // A_W+TOP_W bits in P_W, x 2^(k SL_W)
-        assign pp[k*P_W+:P_W] = part <<< (k * SL_W);  // P_W bits signed, x 1
+        assign slice = b_i[B_W-1:k*SL_W];  // TOP_W bits signed, x 2^(k SL_W)
       end else begin : g_low
-        wire signed [SL_W:0] slice = $signed({1'b0, b_i[k*SL_W+:SL_W]});  // SL_W+1 bits, >= 0
-        wire signed [P_W-1:0] part = a_i * slice;  // A_W+SL_W+1 bits in P_W, x 2^(k SL_W)
-        assign pp[k*P_W+:P_W] = part <<< (k * SL_W);  // P_W bits signed, x 1
+        assign slice = $signed({1'b0, b_i[k*SL_W+:SL_W]});  // SL_W+1 bits, >= 0
       end
+      wire signed [N_W-1:0] part = a_i * slice;  // N_W bits, x 2^(k SL_W)
+      wire signed [N_W-1:0] part_q;
+      polardot_pipereg #(
+          .WIDTH (N_W),
+          .ENABLE(REG)
+      ) u_pp (
+          .clk_i(clk_i),
+          .en_i (en_i),
+          .d_i  (part),
+          .q_o  (part_q)
+      );
+      wire signed [P_W-1:0] part_x;  // part_q sign-extended to P_W bits
+      if (N_W < P_W) begin : g_ext
+        assign part_x = {{(P_W - N_W) {part_q[N_W-1]}}, part_q};
+      end else begin : g_full
+        assign part_x = part_q;
+      end
+      assign pp_q[k*P_W+:P_W] = part_x <<< (k * SL_W);  // P_W bits signed, x 1
     end
   endgenerate
-
-  polardot_pipereg #(
-      .WIDTH (CHUNKS * P_W),
-      .ENABLE(REG)
-  ) u_pp (
-      .clk_i(clk_i),
-      .en_i (en_i),
-      .d_i  (pp),
-      .q_o  (pp_q)
-  );
 
   // The sum of the slices, P_W bits signed (exact: the product fits P_W).
   generate

@@ -31,7 +31,7 @@ module polardot_paper_fast #(
 );
 
   localparam integer STAGES = 2;  // register stages in the arithmetic
-  localparam integer MUL_CHUNKS = 3;  // slices of MUL1
+  localparam integer MUL_CHUNKS = 4;  // slices of MUL1
 
   polardot_paper #(
       .ANGLE_W   (ANGLE_W),

@@ -175,6 +175,7 @@ def chart(rows, png):
         with open(gp, "w") as fh:
             fh.write(f"""set terminal pngcairo size 1000,520 font "DejaVu Sans,10"
 set output "{png}"
+set termoption noenhanced
 set style data histograms
 set style histogram clustered gap 1
 set style fill solid 0.85 border -1
@@ -246,7 +247,7 @@ def write_report(args):
              "saturated like PROM1's words.  Exhaustive at 8/8 is every distinct input "
              "(2^24 for the polar forms, whose azimuths enter by their difference; 2^32 for "
              "the Cartesian one); random is "
-             f"{n_random:.0e} uniform vectors at 12/12, seed 1 (`build/polardot-accuracy "
+             f"10^{len(str(n_random)) - 1} uniform vectors at 12/12, seed 1 (`build/polardot-accuracy "
              "--formula F --exhaustive --angle-w 8 --cos-w 8`, `--random N`).\n")
     rows = []
     for f in ORDER:
@@ -285,7 +286,17 @@ def write_report(args):
              "every output out); the cell counts are the block's alone, Fmax is the placed "
              "and routed design's (nextpnr-ice40 --hx8k --package ct256 / --up5k --package "
              "sg48, --freq 100 --seed 1 --timing-allow-fail).  Results per second = Fmax / "
-             "clocks per result.\n")
+             "clocks per result.  The harness itself (5 LUT4, 51 or 81 FF) is not in the "
+             "counts.\n")
+    L.append("**UP5K Fmax is an upper bound.** nextpnr-ice40 0.4 times every SB_MAC16 port "
+             "as a register port, so paths into and out of a combinational multiplier drop out "
+             "of the clock's figure; the polar blocks' UP5K figure (about 42 MHz) is a real "
+             "path without a DSP (angle sum, quadrant fold, block RAM address), and the "
+             "Cartesian block's is its harness.  The HX8K has no DSP blocks: its figures are "
+             "complete.  On the UP5K, Yosys 0.23's ice40_dsp pass once packed a partial-product "
+             "register into SB_MAC16 and left sign copies undriven; rtl/polardot_mul.v "
+             "registers each partial product at its own width so that cannot happen, and "
+             "synth/cost.sh runs `check -assert` after DSP mapping (column `notes`).\n")
     rows = []
     for r in cost:
         rows.append([r["config"], r["clocks_per_result"], r["generic_gates"], r["generic_ffs"],
@@ -297,6 +308,40 @@ def write_report(args):
                        "Fmax UP5K MHz", "Mres/s HX8K", "Mres/s UP5K"], rows))
     L.append("")
     L.append(f"![cost chart]({os.path.basename(args.png)})\n")
+
+    L.append("## The fast block: (7) at 100 MHz on the HX8K\n")
+    L.append("rtl/polardot_paper_fast.v is (7) with three PROM1 copies and register stages in "
+             "the arithmetic (rtl/polardot_combine.v, STAGES; MUL1 cut in MUL_CHUNKS slices of "
+             "SUM5 whose partial products are registered, rtl/polardot_mul.v).  The search "
+             "(`synth/cost.sh --sweep`, HX8K Fmax in MHz, seed 1; latency = 4 + STAGES):\n")
+    grid = fast_sweep(args.sweep) if args.sweep else None
+    if grid:
+        rows = []
+        for st in range(0, 4):
+            row = [f"STAGES={st}"]
+            for ch in range(1, 5):
+                r = grid.get((st, ch))
+                row.append(r["fmax_hx8k_mhz"] if r else "")
+            rows.append(row)
+        L.append(md_table(["", "1 slice", "2 slices", "3 slices", "4 slices"], rows))
+        L.append("\nSTAGES=0 has no slices (the plain multiplier); one slice pipelines the "
+                 "whole product.\n")
+    else:
+        L.append("(sweep not run in this report)\n")
+    spread = seed_spread(args.cost, "paper_fast", args.seeds)
+    if spread:
+        ok = sum(1 for f in spread if f >= 100)
+        L.append(f"The chosen point, over nextpnr seeds 1..{len(spread)}: min "
+                 f"{min(spread):.1f}, mean {sum(spread) / len(spread):.1f}, max "
+                 f"{max(spread):.1f} MHz; {ok} of {len(spread)} seeds at 100 MHz or more.\n")
+    pf, pp = by.get("paper_fast"), by.get("paper_pipe")
+    if pf and pp:
+        L.append(md_table(["", "latency", "HX8K LUT4", "FF", "SB_RAM40_4K", "Fmax HX8K MHz"],
+                          [["paper_pipe (unpipelined)", 4, pp["hx8k_lut4"], pp["hx8k_ff"],
+                            pp["hx8k_ram40"], pp["fmax_hx8k_mhz"]],
+                           ["paper_fast", 6, pf["hx8k_lut4"], pf["hx8k_ff"], pf["hx8k_ram40"],
+                            pf["fmax_hx8k_mhz"]]]))
+        L.append("")
 
     m, a = mva["m12"], mva["a12"]
     L.append("## The paper's 11998 against 540\n")
@@ -319,66 +364,122 @@ def write_report(args):
 
 
 def conclusions(by, acc, mva):
-    """Plain words, each sentence chosen by the numbers of this run."""
+    """Plain words; every comparison is computed from this run's numbers."""
     def v(cfg, col):
         r = by.get(cfg)
         return num(r[col]) if r else None
+
+    def cmp(a, b):
+        return "less" if a < b else "more"
+
     s = []
-    lut = {c: v(c, "hx8k_lut4") for c in by}
-    pp, kp, ip, cp, tp = (lut.get(c) for c in ("paper_pipe", "kim_pipe", "ikedo_pipe", "cart",
-                                               "pts_pipe"))
-    if None not in (pp, kp, ip):
-        s.append(f"* **Where (7) wins.** At one result per clock, (7) needs {pp:.0f} HX8K LUTs "
-                 f"against {kp:.0f} for Kim's (2) ({kp / pp:.1f} times) and {ip:.0f} for "
-                 f"corrected Ikedo (3) ({ip / pp:.1f} times): one multiplier instead of three "
-                 "or two, and fewer PROM copies.")
-    if cp is not None and pp is not None:
-        word = "fewer" if pp < cp else "more"
-        s.append(f"* **Against the Cartesian form (1)** (three multipliers, no table) the "
-                 f"pipelined (7) uses {word} LUTs ({pp:.0f} against {cp:.0f}) but needs three "
-                 "PROM1 copies in block RAM; the Cartesian form stores six components per "
-                 "vector pair instead of four angles, and no bump mapping by adding to angles.")
-    if tp is not None and pp is not None:
+    need = ("paper_pipe", "kim_pipe", "ikedo_pipe", "pts_pipe", "cart", "paper_seq", "pts_seq",
+            "kim_seq", "ikedo_seq", "fig2")
+    if all(c in by for c in need):
+        L = {c: v(c, "hx8k_lut4") for c in need}
+        G = {c: v(c, "generic_gates") for c in need}
+        R = {c: v(c, "mres_s_hx8k") for c in need}
+        s.append(f"* **Where (7) wins: against (2) and (3).** At one result per clock the "
+                 f"(7) block takes {L['paper_pipe']:.0f} HX8K LUTs against {L['kim_pipe']:.0f} "
+                 f"for Kim's (2) ({L['kim_pipe'] / L['paper_pipe']:.1f} times) and "
+                 f"{L['ikedo_pipe']:.0f} for corrected Ikedo (3) "
+                 f"({L['ikedo_pipe'] / L['paper_pipe']:.1f} times); in generic gates "
+                 f"{G['paper_pipe']:.0f} against {G['kim_pipe']:.0f} and {G['ikedo_pipe']:.0f}. "
+                 "It also needs fewer PROM copies (3 against 5 and 4) and runs faster, because "
+                 "(2) and (3) chain two multipliers: "
+                 f"{R['paper_pipe']:.0f} against {R['kim_pipe']:.0f} and {R['ikedo_pipe']:.0f} "
+                 "million results per second on the HX8K.  With one PROM each the gap is the "
+                 f"same: {L['paper_seq']:.0f} against {L['kim_seq']:.0f} and {L['ikedo_seq']:.0f} "
+                 f"LUTs.  The paper's claim that (2) and (3) cost much more hardware holds, by "
+                 f"{min(L['kim_pipe'], L['ikedo_pipe']) / L['paper_pipe']:.1f} to "
+                 f"{max(L['kim_pipe'], L['ikedo_pipe']) / L['paper_pipe']:.1f} times in LUTs, "
+                 "not by the 22 of its multiplier-to-adder argument: the tables, registers, "
+                 "adders and handshakes are costs every form shares.")
         s.append(f"* **Where it ties: (5).** (5) and (7) give the same bits on every input "
-                 "(the exact sums are equal; tested exhaustively at 8/8).  Their blocks differ "
-                 f"by an incrementer against a subtractor: {tp:.0f} against {pp:.0f} LUTs at "
-                 "one result per clock, within the noise of synthesis.")
+                 "(their exact sums are equal; tested exhaustively at 8/8) and differ by an "
+                 f"incrementer against a subtractor: {L['pts_pipe']:.0f} against "
+                 f"{L['paper_pipe']:.0f} LUTs at one result per clock, {L['pts_seq']:.0f} "
+                 f"against {L['paper_seq']:.0f} with one PROM: "
+                 f"{abs(L['pts_pipe'] - L['paper_pipe']) / L['paper_pipe'] * 100:.0f} and "
+                 f"{abs(L['pts_seq'] - L['paper_seq']) / L['paper_seq'] * 100:.0f} per cent, in "
+                 "opposite directions.  On an FPGA the paper's step from (5) to (7) is a tie.")
+        s.append(f"* **Against the Cartesian form (1).** Three multipliers and no table: "
+                 f"{L['cart']:.0f} HX8K LUTs and no block RAM, against {L['paper_pipe']:.0f} "
+                 f"LUTs and 9 SB_RAM40_4K for (7) at the same rate, so (7) uses "
+                 f"{cmp(L['paper_pipe'], L['cart'])} logic and more memory.  On the UP5K the "
+                 f"Cartesian block moves its multipliers into SB_MAC16: "
+                 f"{v('cart', 'up5k_lut4'):.0f} LUTs, {v('cart', 'up5k_mac16'):.0f} SB_MAC16 "
+                 f"and no block RAM, against {v('paper_pipe', 'up5k_lut4'):.0f} LUTs, "
+                 f"{v('paper_pipe', 'up5k_mac16'):.0f} SB_MAC16 and 9 SB_RAM40_4K for (7): with "
+                 "DSP blocks the Cartesian form is the cheaper block.  What (7) keeps is its "
+                 "input: four angle codes instead of six components, and a normal perturbed "
+                 "by adding to its angles, the reason the paper keeps vectors polar.")
+        s.append(f"* **Where (7) loses: the one-PROM trade-off.** Reading one PROM three "
+                 f"times saves 6 of 9 block RAMs and {L['paper_pipe'] - L['paper_seq']:.0f} "
+                 f"LUTs ({L['paper_pipe']:.0f} to {L['paper_seq']:.0f}; the paper-named "
+                 f"Fig. 2 block {L['fig2']:.0f}) for a third of the throughput: "
+                 f"{R['fig2']:.0f} million results per second against {R['paper_pipe']:.0f}. "
+                 "Per result per second the pipelined blocks are the cheaper ones.")
     ka, ia, pa = acc.get(("kim", "random")), acc.get(("ikedo", "random")), acc.get(("paper", "random"))
-    if ka and ia and pa:
-        s.append(f"* **Accuracy.** With the same table and one final rounding, (7) is also the "
-                 f"most accurate polar form: worst {pa['worst']:.2f} LSB against "
-                 f"{ka['worst']:.2f} (Kim) and {ia['worst']:.2f} (Ikedo) at 12/12; the "
-                 "products of two or three saturated cosines cost (2) and (3) their extra LSBs.")
-    fs, f2 = v("paper_seq", "hx8k_lut4"), v("fig2", "hx8k_lut4")
-    fmax_fast = v("paper_fast", "fmax_hx8k_mhz")
-    fmax_pipe = v("paper_pipe", "fmax_hx8k_mhz")
-    if fmax_fast is not None and fmax_pipe is not None:
-        met = "meets" if fmax_fast >= 100 else "misses"
+    ca = acc.get(("cart", "random"))
+    if ka and ia and pa and ca:
+        s.append(f"* **Accuracy.** With the same table and one final rounding, (7) and (5) are "
+                 f"the most accurate polar forms: worst {pa['worst']:.2f} LSB against "
+                 f"{ka['worst']:.2f} (Kim) and {ia['worst']:.2f} (Ikedo) on the same random "
+                 "vectors at 12/12; products of two or three saturated cosines cost (2) and "
+                 f"(3) their extra LSBs.  The Cartesian form from rounded components: "
+                 f"{ca['worst']:.2f} LSB, RMS {ca['rms']:.2f}.")
+    fast, pipe = v("paper_fast", "fmax_hx8k_mhz"), v("paper_pipe", "fmax_hx8k_mhz")
+    if fast is not None and pipe is not None:
+        met = "meets" if fast >= 100 else "misses"
         s.append(f"* **Our fast block** (paper_fast) {met} the 100 MHz target on the HX8K: "
-                 f"{fmax_fast:.1f} MHz against {fmax_pipe:.1f} MHz unpipelined, for 3 more "
-                 "clocks of latency (7 instead of 4) and the pipeline registers in the FF "
-                 "column; it keeps 9 SB_RAM40_4K (three PROM1 copies).")
-    where_loses = []
-    for c in ("kim_seq", "ikedo_seq", "pts_seq", "paper_seq", "fig2"):
-        if v(c, "mres_s_hx8k") is not None and v("cart", "mres_s_hx8k") is not None:
-            where_loses.append(c)
-    if where_loses:
-        s.append("* **Where (7) loses.** The one-PROM Fig. 2 trade-off costs throughput: "
-                 f"fig2 gives {v('fig2', 'mres_s_hx8k')} million results per second on the "
-                 f"HX8K against {v('cart', 'mres_s_hx8k')} for the Cartesian block, which "
-                 "reads no table.  Per LUT the sequential blocks save less than the paper "
-                 "suggests: the shared PROM needs a multiplexer, a phase counter and the "
-                 "registers that hold the cosines"
-                 + (f" (fig2 {f2:.0f} LUTs, paper_seq {fs:.0f})" if f2 and fs else "") + ".")
+                 f"{fast:.1f} MHz at seed 1 against {pipe:.1f} MHz unpipelined, for 2 more "
+                 f"clocks of latency (6 instead of 4) and {v('paper_fast', 'hx8k_ff') - v('paper_pipe', 'hx8k_ff'):.0f} "
+                 "more flip-flops, with 9 SB_RAM40_4K (three PROM1 copies: one read port "
+                 "per block RAM).")
     m, a = mva["m12"], mva["a12"]
-    s.append(f"* **The paper's 11998 against 540.** The ratio of a 12-bit multiplier to a "
-             f"12-bit adder is {m['gates'] / max(a['gates'], 1):.0f} to 1 in generic gates and "
-             f"{m['lut'] / max(a['lut'], 1):.0f} to 1 in iCE40 LUTs here, against 22 to 1 in the "
-             "paper's catalogue parts: the direction holds, multipliers dominate, so cutting "
-             "three to one is the saving that matters.  But on an FPGA with DSP blocks "
-             "(the UP5K's SB_MAC16) a multiplier costs no LUTs at all, and the comparison "
-             "turns on block RAM and DSP counts instead.")
+    s.append(f"* **The paper's 11998 against 540.** A 12-bit multiplier against a 12-bit adder "
+             f"is {m['gates'] / max(a['gates'], 1):.0f} to 1 in generic gates and "
+             f"{m['lut'] / max(a['lut'], 1):.0f} to 1 in iCE40 LUTs here, against 22 to 1 for "
+             "the paper's catalogue parts: the direction holds, multipliers dominate the "
+             "arithmetic.  But on an FPGA with DSP blocks (the UP5K's SB_MAC16) a multiplier "
+             "costs no LUTs, and the comparison turns on block RAM and DSP counts instead.")
     return "\n".join(s)
+
+
+def fast_sweep(sweep_dir):
+    """Fmax of polardot_paper over STAGES and MUL_CHUNKS (cost.sh --sweep)."""
+    path = os.path.join(sweep_dir, "cost.tsv")
+    if not os.path.exists(path):
+        return None
+    with open(path) as fh:
+        rows = list(csv.DictReader(fh, delimiter="\t"))
+    grid = {}
+    for r in rows:
+        m = re.match(r"paper_s(\d)m(\d)", r["config"])
+        if m:
+            grid[(int(m.group(1)), int(m.group(2)))] = r
+    return grid
+
+
+def seed_spread(cost_dir, config, seeds):
+    """HX8K Fmax of one placed block over nextpnr seeds 1..seeds."""
+    json_path = os.path.join(cost_dir, f"{config}.hx8k.json")
+    if seeds == 0 or not os.path.exists(json_path):
+        return None
+    fmax = []
+    with tempfile.TemporaryDirectory() as d:
+        for seed in range(1, seeds + 1):
+            log = os.path.join(d, f"s{seed}.log")
+            subprocess.run(["nextpnr-ice40", "--hx8k", "--package", "ct256", "--json", json_path,
+                            "--pcf-allow-unconstrained", "--timing-allow-fail", "--freq", "100",
+                            "--seed", str(seed), "-q", "-l", log], check=True,
+                           capture_output=True)
+            with open(log) as fh:
+                found = re.findall(r"Max frequency for clock +'clk_i[^']*': ([\d.]+) MHz", fh.read())
+            if found:
+                fmax.append(float(found[-1]))
+    return fmax
 
 
 def section(text, title):
@@ -436,6 +537,9 @@ def main():
     ap.add_argument("--out", required=True)
     ap.add_argument("--png", required=True)
     ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--sweep", help="cost.sh --sweep output directory (the fast block search)")
+    ap.add_argument("--seeds", type=int, default=10,
+                    help="nextpnr seeds for the fast block's Fmax spread (0: none)")
     args = ap.parse_args()
     try:
         write_report(args)
