@@ -18,6 +18,7 @@
 #include "polardot/sim/stimulus.hpp"
 #include "polardot/sim/stream.hpp"
 #include "polardot/sim/study_models.hpp"
+#include "stream_checks.hpp"
 #include "tb_common.hpp"
 
 using namespace polardot;
@@ -192,12 +193,25 @@ using PaperPipe8 = Block<Vstudy_paper_pipe_a8_c8, Formula::paper, 0, 8, 8, 4, 1,
 using PaperFast8 = Block<Vstudy_paper_fast_a8_c8, Formula::paper, 0, 8, 8, 4 + kFastStages, 1,
                          PaperFastProbe, kFastStages>;
 
+// The polar blocks have the Fig. 2 pins; the Cartesian one its components.
+template <class B>
+using StudyDut = std::conditional_t<B::kCartesian, CartesianDut<typename B::Model>,
+                                    BlockDut<typename B::Model, typename B::Probe>>;
+template <class B>
+StudyDut<B> make_study_dut(const FormulaModel& model) {
+    if constexpr (B::kCartesian) {
+        return CartesianDut<typename B::Model>(model);
+    } else {
+        return BlockDut<typename B::Model, typename B::Probe>(B::widths, false);
+    }
+}
+
 // The block, its formula model and, for the polar blocks, the cycle model
 // of the shell, compared with the registers on every clock.
 template <class B>
 struct StudyBench {
     FormulaModel model{B::formula, B::widths};
-    FormulaDut<typename B::Model, B::kCartesian, typename B::Probe> dut{model};
+    StudyDut<B> dut = make_study_dut<B>(model);
     std::unique_ptr<StudyCycleModel> cycle =
         B::kCartesian ? nullptr : std::make_unique<StudyCycleModel>(model, B::kOneProm, B::kStages);
 
@@ -210,25 +224,7 @@ struct StudyBench {
     }
 };
 
-StreamOptions study_options(std::uint64_t seed, const std::string& what) {
-    StreamOptions o;
-    o.seed = seed;
-    o.context = what + ", seed " + std::to_string(seed) +
-                " (replay: POLARDOT_SEED=" + std::to_string(seed) + ")";
-    return o;
-}
 
-void require_clean(const StreamReport& r) {
-    std::string failures;
-    for (const auto& f : r.failures) failures += f + "\n";
-    INFO(failures);
-    REQUIRE(r.mismatches == 0);
-    REQUIRE(r.cycle_mismatches == 0);
-    REQUIRE(r.protocol_errors == 0);
-    REQUIRE(r.spurious == 0);
-    REQUIRE(r.lost == 0);
-    REQUIRE(r.results == r.vectors - r.dropped_by_reset);
-}
 
 }  // namespace
 
@@ -240,12 +236,12 @@ TEMPLATE_TEST_CASE("study block: corners and 2*10^5 random, bit-exact, sustained
     StudyBench<TestType> b;
     const Widths w = TestType::widths;
     const auto corners = corner_vectors(w);
-    require_clean(b.run(from_list(corners), study_options(1, "corners")));
+    tb::require_clean(b.run(from_list(corners), tb::seeded_options(1, "corners")));
     const std::uint64_t seed = tb::test_seed(12);
     const std::uint64_t n = 200000;
     const std::uint64_t c0 = b.dut.clocks();
-    const auto r = b.run(random_source(w, n, seed), study_options(seed, "random"));
-    require_clean(r);
+    const auto r = b.run(random_source(w, n, seed), tb::seeded_options(seed, "random"));
+    tb::require_clean(r);
     REQUIRE(r.results == n);
     const std::uint64_t clocks = b.dut.clocks() - c0;
     REQUIRE(clocks >= TestType::kClocksPerResult * n);
@@ -287,22 +283,22 @@ TEMPLATE_TEST_CASE("study block: bursty gaps and back-pressure, and a reset mid-
     const std::uint64_t seed = tb::test_seed(34);
     {
         StudyBench<TestType> b;
-        auto opt = study_options(seed, "stalls 30%/40% in bursts of 4");
+        auto opt = tb::seeded_options(seed, "stalls 30%/40% in bursts of 4");
         opt.stall_in = 0.3;
         opt.stall_out = 0.4;
         opt.mean_burst = 4.0;
         const auto r = b.run(random_source(w, 50000, seed), opt);
-        require_clean(r);
+        tb::require_clean(r);
         REQUIRE(r.results == 50000);
         REQUIRE(r.out_stall_clocks > 0);
     }
     for (std::uint64_t at : {3, 17, 1001}) {
         StudyBench<TestType> b;
-        auto opt = study_options(seed + at, "reset at clock " + std::to_string(at));
+        auto opt = tb::seeded_options(seed + at, "reset at clock " + std::to_string(at));
         opt.stall_out = 0.3;
         opt.reset_at_clock = at;
         const auto r = b.run(random_source(w, 2000, seed + at), opt);
-        require_clean(r);
+        tb::require_clean(r);
         REQUIRE(r.dropped_by_reset > 0);
     }
 }
@@ -310,10 +306,10 @@ TEMPLATE_TEST_CASE("study block: bursty gaps and back-pressure, and a reset mid-
 TEMPLATE_TEST_CASE("study block: every input at 8/8 (beta_l = 0), bit-exact", "[study][rtl][exhaustive]",
                    KimPipe8, IkedoPipe8, PtsPipe8, PaperPipe8, PaperFast8) {
     StudyBench<TestType> b;
-    auto opt = study_options(0, "exhaustive 8/8");
+    auto opt = tb::seeded_options(0, "exhaustive 8/8");
     opt.measure_error = false;
     const auto r = b.run(exhaustive_source(TestType::widths, false, 0), opt);
-    require_clean(r);
+    tb::require_clean(r);
     REQUIRE(r.results == (1U << 24));
 }
 
@@ -322,10 +318,10 @@ TEST_CASE("the study's cycle model catches a register that differs", "[study][rt
     // the cosine registers differ on the first vector.
     FormulaModel kim(Formula::kim, Widths{12, 12});
     FormulaModel ikedo(Formula::ikedo, Widths{12, 12});
-    FormulaDut<Vstudy_kim_pipe_a12_c12, false, KimProbe<5, false, 0>> dut(kim);
+    BlockDut<Vstudy_kim_pipe_a12_c12, KimProbe<5, false, 0>> dut(kim.widths(), false);
     StudyCycleModel wrong(ikedo, false, 0);
     const auto r = run_stream(dut, &wrong, kim, random_source(Widths{12, 12}, 100, 9),
-                              study_options(9, "wrong cycle model"));
+                              tb::seeded_options(9, "wrong cycle model"));
     REQUIRE(r.mismatches == 0);
     REQUIRE(r.cycle_mismatches > 0);
 }
@@ -334,9 +330,9 @@ TEST_CASE("the study's checker catches a block that computes another formula", "
     // The Kim block checked against Ikedo's model must fail: the scoreboard
     // compares every result.
     FormulaModel ikedo(Formula::ikedo, Widths{12, 12});
-    FormulaDut<Vstudy_kim_pipe_a12_c12> dut(ikedo);
+    BlockDut<Vstudy_kim_pipe_a12_c12, NoProbe> dut(ikedo.widths(), false);
     const auto r = run_stream(dut, static_cast<NoCycleModel*>(nullptr), ikedo,
-                              random_source(Widths{12, 12}, 2000, 9), study_options(9, "wrong model"));
+                              random_source(Widths{12, 12}, 2000, 9), tb::seeded_options(9, "wrong model"));
     REQUIRE(r.mismatches > 0);
     REQUIRE(r.mismatches < 2000);  // most agree: the formulas differ by a few LSB
 }

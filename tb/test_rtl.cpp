@@ -12,6 +12,7 @@
 #include "polardot/sim/fig2_models.hpp"
 #include "polardot/sim/stimulus.hpp"
 #include "polardot/sim/stream.hpp"
+#include "stream_checks.hpp"
 #include "tb_common.hpp"
 
 using namespace polardot;
@@ -46,29 +47,8 @@ struct Bench {
     }
 };
 
-std::string failures_of(const StreamReport& r) {
-    std::string s;
-    for (const auto& f : r.failures) s += f + "\n";
-    return s;
-}
 
-void require_clean(const StreamReport& r) {
-    INFO(failures_of(r));
-    REQUIRE(r.mismatches == 0);
-    REQUIRE(r.cycle_mismatches == 0);
-    REQUIRE(r.protocol_errors == 0);
-    REQUIRE(r.spurious == 0);
-    REQUIRE(r.lost == 0);
-    REQUIRE(r.results == r.vectors - r.dropped_by_reset);
-}
 
-StreamOptions options(std::uint64_t seed, const std::string& what) {
-    StreamOptions o;
-    o.seed = seed;
-    o.context = what + ", seed " + std::to_string(seed) +
-                " (replay: POLARDOT_SEED=" + std::to_string(seed) + ")";
-    return o;
-}
 
 }  // namespace
 
@@ -76,8 +56,8 @@ TEMPLATE_TEST_CASE("corner cases, bit-exact, registers every clock", "[corners]"
                    Seq10x14, Pipe12, Pipe8, Pipe10x14) {
     Bench<TestType> b;
     const auto corners = corner_vectors(TestType::widths);
-    const auto r = b.run(from_list(corners), options(1, "corners"));
-    require_clean(r);
+    const auto r = b.run(from_list(corners), tb::seeded_options(1, "corners"));
+    tb::require_clean(r);
     REQUIRE(r.vectors == corners.size());
     CHECK(r.error.worst_lsb <= 2.0 + std::ldexp(1.0, -TestType::widths.cos_w));
 }
@@ -86,12 +66,12 @@ TEMPLATE_TEST_CASE("corner cases under input gaps and bursty back-pressure", "[c
                    Seq12, Seq8, Seq10x14, Pipe12, Pipe8, Pipe10x14) {
     Bench<TestType> b;
     const auto corners = corner_vectors(TestType::widths);
-    auto opt = options(tb::test_seed(2), "corners, stalls");
+    auto opt = tb::seeded_options(tb::test_seed(2), "corners, stalls");
     opt.stall_in = 0.3;
     opt.stall_out = 0.5;
     opt.mean_burst = 4.0;
     const auto r = b.run(from_list(corners), opt);
-    require_clean(r);
+    tb::require_clean(r);
     REQUIRE(r.vectors == corners.size());
 }
 
@@ -106,8 +86,8 @@ TEMPLATE_TEST_CASE("10^6 random vectors: bit-exact, sustained throughput, within
     const Widths w = TestType::widths;
     const std::uint64_t seed = tb::test_seed(1000 * w.angle_w + w.cos_w);
     const std::uint64_t n = 1000000;
-    const auto r = b.run(random_source(w, n, seed), options(seed, "random " + w.tag()));
-    require_clean(r);
+    const auto r = b.run(random_source(w, n, seed), tb::seeded_options(seed, "random " + w.tag()));
+    tb::require_clean(r);
     REQUIRE(r.results == n);
     // Sustained: 3 clocks a result (seq) or 1 (pipe), plus the latency of the last one.
     REQUIRE(r.clocks <= CM::kClocksPerResult * n + CM::kLatency);
@@ -121,9 +101,9 @@ TEMPLATE_TEST_CASE("10^6 random vectors: bit-exact, sustained throughput, within
 TEMPLATE_TEST_CASE("exhaustive at 8/8 over alpha_n, alpha_l, beta_n with beta_l = 0",
                    "[exhaustive]", Seq8, Pipe8) {
     Bench<TestType> b;
-    StreamOptions opt = options(0, "exhaustive 8/8, beta_l = 0");
+    StreamOptions opt = tb::seeded_options(0, "exhaustive 8/8, beta_l = 0");
     const auto r = b.run(exhaustive_source(TestType::widths, false, 0), opt);
-    require_clean(r);
+    tb::require_clean(r);
     REQUIRE(r.results == (1U << 24));
     INFO("worst " << r.error.worst_lsb << " LSB at " << format_vector(r.error.worst_vector));
     REQUIRE(r.error.worst_lsb <= 2.0 + 1e-9);
@@ -133,10 +113,10 @@ TEMPLATE_TEST_CASE("exhaustive at 8/8 over alpha_n, alpha_l, beta_n with random 
                    "[exhaustive]", Seq8, Pipe8) {
     Bench<TestType> b;
     const std::uint64_t seed = tb::test_seed(88);
-    StreamOptions opt = options(seed, "exhaustive 8/8, random beta_l");
+    StreamOptions opt = tb::seeded_options(seed, "exhaustive 8/8, random beta_l");
     opt.measure_error = false;
     const auto r = b.run(exhaustive_source(TestType::widths, true, seed), opt);
-    require_clean(r);
+    tb::require_clean(r);
     REQUIRE(r.results == (1U << 24));
 }
 
@@ -146,13 +126,13 @@ TEMPLATE_TEST_CASE(
     const std::uint64_t seed = tb::test_seed(30);
     const double burst = GENERATE(1.0, 8.0);
     Bench<TestType> b;
-    auto opt = options(seed, "stalls, burst " + std::to_string(burst));
+    auto opt = tb::seeded_options(seed, "stalls, burst " + std::to_string(burst));
     opt.stall_in = 0.35;
     opt.stall_out = 0.4;
     opt.mean_burst = burst;
     const std::uint64_t n = 100000;
     const auto r = b.run(random_source(TestType::widths, n, seed), opt);
-    require_clean(r);
+    tb::require_clean(r);
     REQUIRE(r.results == n);
     // Ready really was low on at least 30% of clocks.
     REQUIRE(static_cast<double>(r.out_stall_clocks) >= 0.3 * static_cast<double>(r.clocks));
@@ -165,14 +145,14 @@ TEMPLATE_TEST_CASE("a reset in the middle of a stream leaves no stale result", "
     for (std::uint64_t at : {2ULL, 3ULL, 4ULL, 5ULL, 6ULL, 7ULL, 100ULL, 101ULL, 102ULL, 1000ULL}) {
         for (double stall : {0.0, 0.5}) {
             Bench<TestType> b;
-            auto opt = options(
+            auto opt = tb::seeded_options(
                 seed, "reset at clock " + std::to_string(at) + ", stall " + std::to_string(stall));
             opt.reset_at_clock = at;
             opt.stall_out = stall;
             opt.stall_in = stall / 2;
             const auto r = b.run(random_source(TestType::widths, 2000, seed), opt);
             CAPTURE(at, stall, r.dropped_by_reset);
-            require_clean(r);
+            tb::require_clean(r);
             REQUIRE(r.dropped_by_reset > 0);  // something was in flight and is gone
             REQUIRE(r.vectors - r.dropped_by_reset == r.results);
         }
@@ -225,16 +205,16 @@ TEST_CASE("seq and pipe give the same results on the same stream", "[designs]") 
     Bench<Seq12> s;
     Bench<Pipe12> p;
     std::vector<std::int32_t> seq_out, pipe_out;
-    auto so = options(3, "seq");
+    auto so = tb::seeded_options(3, "seq");
     so.stall_out = 0.3;
     so.on_result = [&](const AngleVector&, std::int32_t d) { seq_out.push_back(d); };
-    auto po = options(4, "pipe");
+    auto po = tb::seeded_options(4, "pipe");
     po.stall_in = 0.2;
     po.on_result = [&](const AngleVector&, std::int32_t d) { pipe_out.push_back(d); };
     auto vectors = corner_vectors(Seq12::widths);
     for (const auto& v : random_vectors(Seq12::widths, 50000, 9)) vectors.push_back(v);
-    require_clean(s.run(from_list(vectors), so));
-    require_clean(p.run(from_list(vectors), po));
+    tb::require_clean(s.run(from_list(vectors), so));
+    tb::require_clean(p.run(from_list(vectors), po));
     REQUIRE(seq_out.size() == vectors.size());
     REQUIRE(seq_out == pipe_out);
 }

@@ -1,11 +1,7 @@
-// FormulaDut: the pins of a Verilated block of the cost study (polardot_kim,
-// polardot_ikedo, polardot_pts, polardot_paper, polardot_cart), for
-// run_stream() without a cycle model: the results are checked against the
-// formula's bit-exact model on the scoreboard, the handshakes by the driver.
-//
-// The polar blocks take the four angle codes; the Cartesian block takes six
-// components, which set_inputs() derives from the angle codes with the same
-// FormulaModel::cartesian() the expected results use.
+// The Verilated blocks of the cost study (polardot_kim, polardot_ikedo,
+// polardot_pts, polardot_paper, polardot_paper_fast, polardot_cart) for
+// run_stream(): results checked against the formula's bit-exact model on
+// the scoreboard, the shell's registers against StudyCycleModel.
 //
 // Probe reads the shell's registers (StudyRegisters) from the Verilated
 // root structure, for the cycle model (StudyCycleModel) to compare every
@@ -90,52 +86,29 @@ POLARDOT_STUDY_PROBE(PaperProbe, polardot_paper__DOT__)
 POLARDOT_STUDY_PROBE(PaperFastProbe, polardot_paper_fast__DOT__u_paper__DOT__)
 #undef POLARDOT_STUDY_PROBE
 
-template <class VModel, bool Cartesian = false, class Probe = NoProbe>
-class FormulaDut {
+// The polar study blocks have the Fig. 2 block's pins: they run as
+// BlockDut<VModel, Probe>.  The Cartesian block takes six components, which
+// set_inputs() derives from the angle codes with the same
+// FormulaModel::cartesian() the expected results use.
+template <class VModel>
+class CartesianDut : public BlockDut<VModel, NoProbe> {
 public:
-    explicit FormulaDut(const FormulaModel& formula) : formula_(formula), harness_(false) {
-        auto& t = harness_.top();
-        t.rst_ni = 0;
-        t.in_valid_i = 0;
-        t.out_ready_i = 0;
-        harness_.eval();
-        t.rst_ni = 1;
-        harness_.eval();
-    }
+    explicit CartesianDut(const FormulaModel& formula)
+        : BlockDut<VModel, NoProbe>(formula.widths(), false), formula_(formula) {}
 
     void set_inputs(const BlockInputs& in) {
-        auto& t = harness_.top();
+        auto& t = this->harness().top();
         t.rst_ni = in.rst_n;
         t.in_valid_i = in.in_valid;
         t.out_ready_i = in.out_ready;
-        const AngleVector& v = in.vector;
-        if constexpr (Cartesian) {
-            const CartesianVector n = formula_.cartesian(v.alpha_n, v.beta_n);
-            const CartesianVector l = formula_.cartesian(v.alpha_l, v.beta_l);
-            t.nx_i = pin(n.x);
-            t.ny_i = pin(n.y);
-            t.nz_i = pin(n.z);
-            t.lx_i = pin(l.x);
-            t.ly_i = pin(l.y);
-            t.lz_i = pin(l.z);
-        } else {
-            t.alpha_n_i = v.alpha_n;
-            t.beta_n_i = v.beta_n;
-            t.alpha_l_i = v.alpha_l;
-            t.beta_l_i = v.beta_l;
-        }
-    }
-    void eval() { harness_.eval(); }
-    void tick() { harness_.tick(); }
-    std::uint64_t clocks() const { return harness_.clocks(); }
-
-    bool in_ready() const { return harness_.top().in_ready_o != 0; }
-    bool out_valid() const { return harness_.top().out_valid_o != 0; }
-    std::int32_t dot() const {
-        return sign_extend(harness_.top().dot_o, formula_.widths().cos_w + 2);
-    }
-    typename Probe::Registers registers() const {
-        return Probe::read(*harness_.top().rootp, formula_.widths());
+        const CartesianVector n = formula_.cartesian(in.vector.alpha_n, in.vector.beta_n);
+        const CartesianVector l = formula_.cartesian(in.vector.alpha_l, in.vector.beta_l);
+        t.nx_i = pin(n.x);
+        t.ny_i = pin(n.y);
+        t.nz_i = pin(n.z);
+        t.lx_i = pin(l.x);
+        t.ly_i = pin(l.y);
+        t.lz_i = pin(l.z);
     }
 
 private:
@@ -146,7 +119,6 @@ private:
     }
 
     const FormulaModel& formula_;
-    Harness<VModel> harness_;
 };
 
 }  // namespace polardot::sim
