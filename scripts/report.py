@@ -231,10 +231,11 @@ def write_report(args):
              "per lookup and takes a vector every clock; `_seq` reads one PROM1 once per "
              "lookup (clocks per result = lookups), the paper's trade-off applied to every "
              "formula.  `fig2` and `pipe` are the project's Fig. 2 block and pipelined block "
-             "(rtl/polardot_fig2.v, rtl/polardot_pipe.v); `paper_fast` is (7) with the "
-             "multiplier and the final rounding pipelined (rtl/polardot_paper_fast.v).  "
+             "(rtl/polardot_fig2.v, rtl/polardot_pipe.v); `paper_fast` is (7) with a "
+             "register before MUL1 and one after its partial products (rtl/polardot_paper_fast.v).  "
              "Each is tested bit for bit against its model in `make test` "
-             "(tb/test_formulas.cpp, tb/test_rtl.cpp).\n")
+             "(tb/test_formulas.cpp, tb/test_rtl.cpp).  How they are built and tested: "
+             "[study-blocks.md](study-blocks.md).\n")
     L.append(md_table(["formula", "form", "lookups", "multipliers (paper)"],
                       [[FORMULAS[f][0] + " " + f, FORMULAS[f][1], FORMULAS[f][2],
                         FORMULAS[f][3]["mult"]] for f in ORDER]))
