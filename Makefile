@@ -27,7 +27,7 @@ help:
 	@echo "  make lint    verilator --lint-only -Wall on all RTL"
 	@echo "  make synth   Yosys synth_ice40 on the Fig. 2 block; resources and checks"
 	@echo "  make report  the cost study: every formula's block synthesized, placed and routed"
-	@echo "               (HX8K, UP5K), accuracy, chart -> docs/hardware.md (about 15 min)"
+	@echo "               (HX8K, UP5K), accuracy, chart -> docs/hardware.md (about 8 min after the build)"
 	@echo "  make clean   remove $(BUILD)/"
 	@echo "Variables: BUILD=$(BUILD) JOBS=$(JOBS) SEED=$(SEED)"
 	@echo "sim and test install missing Debian packages first (as root; else they print the command)."

@@ -263,8 +263,10 @@ def write_report(args):
     L.append("")
 
     L.append("## Operations: the paper's count and the RTL's\n")
-    L.append("The paper counts multiplications, shifts, increments, additions and cosines. "
-             "Beside it, what Yosys finds in each formula's pipelined block after `proc; "
+    L.append("The paper states the count of (7) (one multiplication, one wired shift, one "
+             "increment, five additions, three cosines) and the multiplications and "
+             "trigonometric functions of (2) and (3); the other entries of the left half are "
+             "counted from the formulas as printed (for (3) its corrected form).  Beside it, what Yosys finds in each formula's pipelined block after `proc; "
              "flatten; opt -full; wreduce` ($mul; $add, $sub and $neg outside the cosine "
              "units; the cosine units' own quadrant fold apart).  The RTL adds the final "
              "rounding (one adder) to every formula and has no shifter: every shift, the "
