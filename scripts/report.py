@@ -151,7 +151,7 @@ def read_cost(cost_dir):
     vpath = os.path.join(cost_dir, "versions.txt")
     if os.path.exists(vpath):
         with open(vpath) as fh:
-            versions = fh.read().strip()
+            versions = fh.read().strip().replace(ROOT + os.sep, "")  # paths relative to the checkout
     return rows, versions
 
 
