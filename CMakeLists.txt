@@ -199,6 +199,15 @@ target_link_libraries(polardot-sim PRIVATE polardot_sim polardot_vmodels CLI11::
 add_executable(polardot-sim-sc sim/polardot_sim_sc.cpp)
 target_link_libraries(polardot-sim-sc PRIVATE polardot_sim polardot_scmodels CLI11::CLI11 polardot_warnings)
 
+# ---------------------------------------------------------------- renderer (docs/render.md)
+find_package(PNG REQUIRED)
+add_library(polardot_render STATIC render/src/image.cpp render/src/render.cpp)
+target_include_directories(polardot_render PUBLIC render/include)
+target_link_libraries(polardot_render PUBLIC polardot_sim polardot_vmodels PNG::PNG
+                      PRIVATE polardot_warnings)
+add_executable(polardot-render render/polardot_render.cpp)
+target_link_libraries(polardot-render PRIVATE polardot_render CLI11::CLI11 polardot_warnings)
+
 # ---------------------------------------------------------------- tests
 include(CTest)
 include(Catch)
@@ -224,6 +233,11 @@ if(BUILD_TESTING)
   target_link_libraries(test_formulas PRIVATE polardot_sim polardot_study_models polardot_vmodels
                         polardot_catch_main polardot_warnings)
   catch_discover_tests(test_formulas TEST_PREFIX "study: " PROPERTIES TIMEOUT 600)
+
+  add_executable(test_render tb/test_render.cpp)
+  target_link_libraries(test_render PRIVATE polardot_render polardot_catch_main polardot_warnings)
+  target_compile_definitions(test_render PRIVATE POLARDOT_RENDER_EXE="$<TARGET_FILE:polardot-render>")
+  catch_discover_tests(test_render TEST_PREFIX "render: ")
 
   add_executable(test_cli tb/test_cli.cpp)
   target_link_libraries(test_cli PRIVATE polardot_sim polardot_catch_main polardot_warnings)

@@ -7,7 +7,7 @@ PROM    := $(BUILD)/polardot-prom
 SEED    ?= 1
 RANDOM_VECTORS ?= 100000
 
-.PHONY: help deps configure build test test-sanitize fuzz formal soak sim sim-sc wave wave-fst wave-png prom lint synth report clean
+.PHONY: help deps configure build test test-sanitize fuzz formal soak sim sim-sc wave wave-fst wave-png prom lint synth report render clean
 
 help:
 	@echo "polardot make targets:"
@@ -26,6 +26,8 @@ help:
 	@echo "  make prom    regenerate the PROM1 tables in rtl/prom/ from the golden model"
 	@echo "  make lint    verilator --lint-only -Wall on all RTL"
 	@echo "  make synth   Yosys synth_ice40 on the Fig. 2 block; resources and checks"
+	@echo "  make render  the README's picture: a 512x512 bump-mapped torus through the RTL,"
+	@echo "               its double-precision reference and error map -> docs/render*.png"
 	@echo "  make report  the cost study: every formula's block synthesized, placed and routed"
 	@echo "               (HX8K, UP5K), accuracy, chart -> docs/hardware.md (about 8 min after the build)"
 	@echo "  make clean   remove $(BUILD)/"
@@ -105,6 +107,13 @@ lint:
 
 synth:
 	@bash synth/synth.sh --out $(BUILD)/synth
+
+# The README's picture (docs/render.md): every dot product through the
+# Verilated pipelined block, checked against the golden model.
+RENDER_ARGS ?= --scene torus --shading cook-torrance --size 512
+render: build
+	$(BUILD)/polardot-render $(RENDER_ARGS) -o docs/render.png \
+	  --reference docs/render_ref.png --error-map docs/render_err.png
 
 # The cost study (docs/hardware.md): synth/cost.sh on every block with place
 # and route, then the accuracy sweeps, the operation counts and the chart.
