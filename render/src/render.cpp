@@ -215,7 +215,7 @@ RenderResult render(const RenderOptions& o, Engine engine, const Progress& progr
                     const double dist = std::exp((nh2 - 1) / (m2 * nh2)) / (kPi * m2 * nh2 * nh2);
                     const double fres = o.fresnel + (1 - o.fresnel) * std::pow(1 - std::clamp(hl, 0.0, 1.0), 5);
                     const double geom = std::min({1.0, 2 * nh * nv / hv, 2 * nh * nl / hv});
-                    spec = dist * fres * geom / (4 * nv);  // x N.L below: D F G / (4 N.L N.V) N.L
+                    spec = dist * fres * geom / (4 * nv);  // D F G / (4 N.L N.V), times N.L
                 }
             }
         }
