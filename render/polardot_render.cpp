@@ -6,13 +6,33 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <optional>
 #include <string>
 
+#include "polardot/output_file.hpp"
 #include "polardot/render/image.hpp"
 #include "polardot/render/render.hpp"
+
+namespace {
+// Write to a temporary beside the target and rename it into place, so a
+// failure or a kill never leaves a truncated PNG under the name asked for.
+void write_png_into_place(const std::string& path, const polardot::render::RgbImage& image) {
+    const std::string temp = polardot::temporary_name_for(path);
+    polardot::track_temporary(temp);
+    try {
+        polardot::render::write_png(temp, image);
+        polardot::rename_into_place(temp, path);
+    } catch (...) {
+        std::remove(temp.c_str());
+        polardot::untrack_temporary(temp);
+        throw;
+    }
+    polardot::untrack_temporary(temp);
+}
+}  // namespace
 
 int main(int argc, char** argv) {
     using namespace polardot::render;
@@ -74,6 +94,15 @@ int main(int argc, char** argv) {
     o.shading = shadings.at(shading_name);
     const Engine engine = engines.at(engine_name);
     try {
+        for (const std::string* path : {&output, &reference, &errors}) {
+            if (path->empty()) continue;
+            polardot::check_writable_target(*path);
+            const std::filesystem::path parent = std::filesystem::path(*path).parent_path();
+            if (!parent.empty() && !std::filesystem::is_directory(parent)) {
+                throw std::runtime_error("cannot write " + *path + ": no directory " +
+                                         parent.string());
+            }
+        }
         std::optional<HeightMap> map;
         if (!bump_png.empty()) {
             map = read_grey_png(bump_png);
@@ -90,9 +119,9 @@ int main(int argc, char** argv) {
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         if (big) std::fprintf(stderr, "\n");
         const RenderResult ref = engine == Engine::exact ? r : render(o, Engine::exact);
-        write_png(output, r.image);
-        if (!reference.empty()) write_png(reference, ref.image);
-        if (!errors.empty()) write_png(errors, error_map(r.image, ref.image, gain));
+        write_png_into_place(output, r.image);
+        if (!reference.empty()) write_png_into_place(reference, ref.image);
+        if (!errors.empty()) write_png_into_place(errors, error_map(r.image, ref.image, gain));
         std::fprintf(stderr,
                      "polardot-render: %s, %dx%d, %s, engine %s\n"
                      "  dot products        %llu%s\n"

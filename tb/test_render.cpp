@@ -114,6 +114,9 @@ TEST_CASE("render: unreadable bump maps and bad options are refused with a clear
     CHECK(run("--size 4") == 2);
     CHECK(run("--engine fpga") == 2);
     CHECK(run("--scene cube") == 2);
+    CHECK(polardot::tb::run_shell(exe + " --size 32 -o /nonexistent/x.png > " + out + ".log 2>&1") == 2);
+    CHECK(polardot::tb::read_file(out + ".log").find("cannot write /nonexistent/x.png: no directory") !=
+          std::string::npos);
     CHECK(run("--size 32 --scene torus --shading cook-torrance") == 0);
     CHECK(polardot::tb::read_file(out + ".log").find("through the RTL") != std::string::npos);
     std::remove(not_png.c_str());
