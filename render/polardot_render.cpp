@@ -49,8 +49,8 @@ int main(int argc, char** argv) {
         {"rtl", Engine::rtl}, {"golden", Engine::golden}, {"double", Engine::exact}};
     const std::map<std::string, Scene> scenes{
         {"sphere", Scene::sphere}, {"plane", Scene::plane}, {"torus", Scene::torus}};
-    const std::map<std::string, Shading> shadings{
-        {"blinn", Shading::blinn}, {"cook-torrance", Shading::cook_torrance}};
+    const std::map<std::string, Shading> shadings{{"blinn", Shading::blinn},
+                                                  {"cook-torrance", Shading::cook_torrance}};
     app.add_option("--engine", engine_name, "rtl (Verilated pipelined block), golden, or double")
         ->capture_default_str()
         ->check(CLI::IsMember({"rtl", "golden", "double"}));
@@ -65,9 +65,11 @@ int main(int argc, char** argv) {
     app.add_option("--size", o.size, "image width and height in pixels")
         ->capture_default_str()
         ->check(CLI::Range(8, 8192));
-    app.add_option("--light-alpha", o.light_alpha, "light elevation, degrees")->capture_default_str();
+    app.add_option("--light-alpha", o.light_alpha, "light elevation, degrees")
+        ->capture_default_str();
     app.add_option("--light-beta", o.light_beta, "light azimuth, degrees")->capture_default_str();
-    app.add_option("--view-alpha", o.view_alpha, "viewer elevation, degrees")->capture_default_str();
+    app.add_option("--view-alpha", o.view_alpha, "viewer elevation, degrees")
+        ->capture_default_str();
     app.add_option("--view-beta", o.view_beta, "viewer azimuth, degrees")->capture_default_str();
     app.add_option("--shininess", o.shininess, "Blinn exponent n")
         ->capture_default_str()
@@ -78,7 +80,8 @@ int main(int argc, char** argv) {
     app.add_option("--bump", o.bump, "bump strength (0: smooth)")
         ->capture_default_str()
         ->check(CLI::Range(0.0, 10.0));
-    app.add_option("--bump-map", bump_png, "grey-scale PNG height map (default: procedural dimples)");
+    app.add_option("--bump-map", bump_png,
+                   "grey-scale PNG height map (default: procedural dimples)");
     app.add_option("-o,--output", output, "the rendered PNG")->capture_default_str();
     app.add_option("--reference", reference, "also write the double-precision reference PNG");
     app.add_option("--error-map", errors, "also write |image - reference| x gain as a PNG");
@@ -116,22 +119,24 @@ int main(int argc, char** argv) {
             std::fprintf(stderr, "\rpolardot-render: %3.0f%% of %llu dot products", percent,
                          static_cast<unsigned long long>(total));
         });
-        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const double seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         if (big) std::fprintf(stderr, "\n");
         const RenderResult ref = engine == Engine::exact ? r : render(o, Engine::exact);
         write_png_into_place(output, r.image);
         if (!reference.empty()) write_png_into_place(reference, ref.image);
         if (!errors.empty()) write_png_into_place(errors, error_map(r.image, ref.image, gain));
-        std::fprintf(stderr,
-                     "polardot-render: %s, %dx%d, %s, engine %s\n"
-                     "  dot products        %llu%s\n"
-                     "  render time         %.2f s\n"
-                     "  PSNR vs double      %.2f dB\n"
-                     "  worst pixel error   %d of 255 (error map: x %d)\n",
-                     scene_name.c_str(), o.size, o.size, shading_name.c_str(), engine_name.c_str(),
-                     static_cast<unsigned long long>(r.dot_products),
-                     engine == Engine::rtl ? " through the RTL, each checked against the golden model" : "",
-                     seconds, psnr(r.image, ref.image), worst_difference(r.image, ref.image), gain);
+        std::fprintf(
+            stderr,
+            "polardot-render: %s, %dx%d, %s, engine %s\n"
+            "  dot products        %llu%s\n"
+            "  render time         %.2f s\n"
+            "  PSNR vs double      %.2f dB\n"
+            "  worst pixel error   %d of 255 (error map: x %d)\n",
+            scene_name.c_str(), o.size, o.size, shading_name.c_str(), engine_name.c_str(),
+            static_cast<unsigned long long>(r.dot_products),
+            engine == Engine::rtl ? " through the RTL, each checked against the golden model" : "",
+            seconds, psnr(r.image, ref.image), worst_difference(r.image, ref.image), gain);
         if (r.rtl_mismatches != 0) {
             std::fprintf(stderr, "FAIL: %llu RTL results differ from the golden model\n",
                          static_cast<unsigned long long>(r.rtl_mismatches));

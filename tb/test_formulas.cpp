@@ -13,11 +13,11 @@
 #include "polardot/formulas.hpp"
 #include "polardot/golden.hpp"
 #include "polardot/reference.hpp"
-#include "polardot/study_cycle_model.hpp"
 #include "polardot/sim/formula_dut.hpp"
 #include "polardot/sim/stimulus.hpp"
 #include "polardot/sim/stream.hpp"
 #include "polardot/sim/study_models.hpp"
+#include "polardot/study_cycle_model.hpp"
 #include "stream_checks.hpp"
 #include "tb_common.hpp"
 
@@ -30,7 +30,8 @@ namespace {
 
 // The formula in long double from the same table reads: the integer
 // arithmetic must be this value rounded once (half up).
-long double real_formula(Formula f, const CosTable& t, const FormulaModel& m, const AngleVector& v) {
+long double real_formula(Formula f, const CosTable& t, const FormulaModel& m,
+                         const AngleVector& v) {
     const Widths& w = t.widths();
     const std::uint32_t k = w.angle_mask();
     const long double one = std::ldexp(1.0L, w.cos_w);
@@ -69,7 +70,8 @@ TEST_CASE("each formula's integer arithmetic is its real value rounded once, hal
             RandomVectors rnd(w, 77);
             for (int i = 0; i < 20000; ++i) {
                 const AngleVector v = rnd.next();
-                const long double scaled = real_formula(f, table, model, v) * std::ldexp(1.0L, w.cos_w);
+                const long double scaled =
+                    real_formula(f, table, model, v) * std::ldexp(1.0L, w.cos_w);
                 const long double expect = std::floor(scaled + 0.5L);
                 INFO(formula_name(f) << " at " << w.tag() << ", vector " << v.alpha_n << ","
                                      << v.beta_n << "," << v.alpha_l << "," << v.beta_l);
@@ -79,8 +81,7 @@ TEST_CASE("each formula's integer arithmetic is its real value rounded once, hal
     }
 }
 
-TEST_CASE("(5) and (7) give the same bits on every input at 8/8 and on random 12/12",
-          "[formula]") {
+TEST_CASE("(5) and (7) give the same bits on every input at 8/8 and on random 12/12", "[formula]") {
     for (const Widths w : {Widths{8, 8}, Widths{12, 12}}) {
         const FormulaModel pts(Formula::product_to_sum, w);
         const GoldenModel golden(w);
@@ -113,7 +114,8 @@ TEST_CASE("the azimuths enter the polar formulas by their difference alone", "[f
         RandomVectors rnd(w, 3);
         for (int i = 0; i < 20000; ++i) {
             AngleVector v = rnd.next();
-            const AngleVector shifted{v.alpha_n, 0, v.alpha_l, (v.beta_l - v.beta_n) & w.angle_mask()};
+            const AngleVector shifted{v.alpha_n, 0, v.alpha_l,
+                                      (v.beta_l - v.beta_n) & w.angle_mask()};
             REQUIRE(m.dot(v) == m.dot(shifted));
         }
     }
@@ -140,8 +142,7 @@ TEST_CASE("error bounds at 8/8, every input (the Cartesian form on 2*10^6 random
     REQUIRE(cart.worst_lsb <= 2.03);
 }
 
-TEST_CASE("the Cartesian components are eq. (4) of the angles, quantized like PROM1",
-          "[formula]") {
+TEST_CASE("the Cartesian components are eq. (4) of the angles, quantized like PROM1", "[formula]") {
     const Widths w{12, 12};
     const FormulaModel m(Formula::cartesian, w);
     CHECK(m.cartesian(0, 0).z == 4095);  // cos 0 saturates as PROM1's word does
@@ -170,8 +171,8 @@ struct Block {
     static constexpr int kLatency = Latency;
     static constexpr int kClocksPerResult = Clocks;
     static constexpr bool kCartesian = Cartesian;
-    using Probe = std::conditional_t<Cartesian, NoProbe,
-                                     ProbeT<formula_lookups(F), OneProm != 0, Stages>>;
+    using Probe =
+        std::conditional_t<Cartesian, NoProbe, ProbeT<formula_lookups(F), OneProm != 0, Stages>>;
 };
 // The fast block's STAGES, as rtl/polardot_paper_fast.v sets it.
 constexpr int kFastStages = 2;
@@ -217,19 +218,18 @@ struct StudyBench {
 
     StreamReport run(VectorSource source, const StreamOptions& opt) {
         if constexpr (B::kCartesian) {
-            return run_stream(dut, static_cast<NoCycleModel*>(nullptr), model, std::move(source), opt);
+            return run_stream(dut, static_cast<NoCycleModel*>(nullptr), model, std::move(source),
+                              opt);
         } else {
             return run_stream(dut, cycle.get(), model, std::move(source), opt);
         }
     }
 };
 
-
-
 }  // namespace
 
-#define POLARDOT_STUDY_12 KimPipe, KimSeq, IkedoPipe, IkedoSeq, PtsPipe, PtsSeq, PaperPipe, \
-                          PaperSeq, PaperFast, Cart
+#define POLARDOT_STUDY_12 \
+    KimPipe, KimSeq, IkedoPipe, IkedoSeq, PtsPipe, PtsSeq, PaperPipe, PaperSeq, PaperFast, Cart
 
 TEMPLATE_TEST_CASE("study block: corners and 2*10^5 random, bit-exact, sustained throughput",
                    "[study][rtl]", POLARDOT_STUDY_12) {
@@ -303,8 +303,9 @@ TEMPLATE_TEST_CASE("study block: bursty gaps and back-pressure, and a reset mid-
     }
 }
 
-TEMPLATE_TEST_CASE("study block: every input at 8/8 (beta_l = 0), bit-exact", "[study][rtl][exhaustive]",
-                   KimPipe8, IkedoPipe8, PtsPipe8, PaperPipe8, PaperFast8) {
+TEMPLATE_TEST_CASE("study block: every input at 8/8 (beta_l = 0), bit-exact",
+                   "[study][rtl][exhaustive]", KimPipe8, IkedoPipe8, PtsPipe8, PaperPipe8,
+                   PaperFast8) {
     StudyBench<TestType> b;
     auto opt = tb::seeded_options(0, "exhaustive 8/8");
     opt.measure_error = false;
@@ -331,8 +332,9 @@ TEST_CASE("the study's checker catches a block that computes another formula", "
     // compares every result.
     FormulaModel ikedo(Formula::ikedo, Widths{12, 12});
     BlockDut<Vstudy_kim_pipe_a12_c12, NoProbe> dut(ikedo.widths(), false);
-    const auto r = run_stream(dut, static_cast<NoCycleModel*>(nullptr), ikedo,
-                              random_source(Widths{12, 12}, 2000, 9), tb::seeded_options(9, "wrong model"));
+    const auto r =
+        run_stream(dut, static_cast<NoCycleModel*>(nullptr), ikedo,
+                   random_source(Widths{12, 12}, 2000, 9), tb::seeded_options(9, "wrong model"));
     REQUIRE(r.mismatches > 0);
     REQUIRE(r.mismatches < 2000);  // most agree: the formulas differ by a few LSB
 }

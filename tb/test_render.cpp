@@ -2,8 +2,8 @@
 // bit, close to double precision, and its inputs are checked.
 #include <catch2/catch.hpp>
 
-#include <cmath>
 #include <unistd.h>
+#include <cmath>
 
 #include <cstdio>
 #include <string>
@@ -57,7 +57,8 @@ TEST_CASE("render: PSNR against double precision is above 40 dB", "[render]") {
             const RenderResult ref = render(o, Engine::exact);
             const double p = psnr(rtl.image, ref.image);
             INFO("scene " << static_cast<int>(scene) << " shading " << static_cast<int>(shading)
-                          << ": PSNR " << p << " dB, worst " << worst_difference(rtl.image, ref.image));
+                          << ": PSNR " << p << " dB, worst "
+                          << worst_difference(rtl.image, ref.image));
             REQUIRE(p > 40.0);
             REQUIRE(worst_difference(rtl.image, ref.image) <= 8);
         }
@@ -85,7 +86,8 @@ TEST_CASE("render: bumps change the image, from a PNG height map too", "[render]
     const HeightMap map = read_grey_png(path);
     std::remove(path.c_str());
     REQUIRE(map.width == 64);
-    REQUIRE(std::fabs(map.sample((10 + 0.5) / 64, 0.5) - (127.5 + 127.5 * std::sin(4.0)) / 255.0) < 0.01);
+    REQUIRE(std::fabs(map.sample((10 + 0.5) / 64, 0.5) - (127.5 + 127.5 * std::sin(4.0)) / 255.0) <
+            0.01);
     o.bump = 0.6;
     o.bump_map = &map;
     const RenderResult from_png = render(o, Engine::golden);
@@ -106,17 +108,17 @@ TEST_CASE("render: unreadable bump maps and bad options are refused with a clear
     const std::string exe = POLARDOT_RENDER_EXE;
     const std::string out = temp_path("out.png");
     auto run = [&](const std::string& args) {
-        return polardot::tb::run_shell(exe + " " + args + " -o " + out + " > " + out +
-                                       ".log 2>&1");
+        return polardot::tb::run_shell(exe + " " + args + " -o " + out + " > " + out + ".log 2>&1");
     };
     CHECK(run("--bump-map " + not_png) == 2);
     CHECK(polardot::tb::read_file(out + ".log").find("is not a PNG file") != std::string::npos);
     CHECK(run("--size 4") == 2);
     CHECK(run("--engine fpga") == 2);
     CHECK(run("--scene cube") == 2);
-    CHECK(polardot::tb::run_shell(exe + " --size 32 -o /nonexistent/x.png > " + out + ".log 2>&1") == 2);
-    CHECK(polardot::tb::read_file(out + ".log").find("cannot write /nonexistent/x.png: no directory") !=
-          std::string::npos);
+    CHECK(polardot::tb::run_shell(exe + " --size 32 -o /nonexistent/x.png > " + out +
+                                  ".log 2>&1") == 2);
+    CHECK(polardot::tb::read_file(out + ".log")
+              .find("cannot write /nonexistent/x.png: no directory") != std::string::npos);
     CHECK(run("--size 32 --scene torus --shading cook-torrance") == 0);
     CHECK(polardot::tb::read_file(out + ".log").find("through the RTL") != std::string::npos);
     std::remove(not_png.c_str());

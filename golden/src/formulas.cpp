@@ -9,22 +9,32 @@ namespace polardot {
 
 const char* formula_name(Formula f) {
     switch (f) {
-        case Formula::cartesian: return "cart";
-        case Formula::kim: return "kim";
-        case Formula::ikedo: return "ikedo";
-        case Formula::product_to_sum: return "pts";
-        case Formula::paper: return "paper";
+        case Formula::cartesian:
+            return "cart";
+        case Formula::kim:
+            return "kim";
+        case Formula::ikedo:
+            return "ikedo";
+        case Formula::product_to_sum:
+            return "pts";
+        case Formula::paper:
+            return "paper";
     }
     return "?";
 }
 
 const char* formula_equation(Formula f) {
     switch (f) {
-        case Formula::cartesian: return "(1)";
-        case Formula::kim: return "(2)";
-        case Formula::ikedo: return "(3)";
-        case Formula::product_to_sum: return "(5)";
-        case Formula::paper: return "(7)";
+        case Formula::cartesian:
+            return "(1)";
+        case Formula::kim:
+            return "(2)";
+        case Formula::ikedo:
+            return "(3)";
+        case Formula::product_to_sum:
+            return "(5)";
+        case Formula::paper:
+            return "(7)";
     }
     return "?";
 }
@@ -50,8 +60,8 @@ std::int32_t round_shift(std::int64_t d, int shift) {
 }  // namespace
 
 std::int32_t cartesian_dot(int cos_w, const CartesianVector& n, const CartesianVector& l) {
-    const std::int64_t d = std::int64_t{n.x} * l.x + std::int64_t{n.y} * l.y +
-                           std::int64_t{n.z} * l.z;  // x 2^-2cos_w
+    const std::int64_t d =
+        std::int64_t{n.x} * l.x + std::int64_t{n.y} * l.y + std::int64_t{n.z} * l.z;  // x 2^-2cos_w
     return round_shift(d, cos_w);
 }
 
@@ -65,9 +75,9 @@ std::int32_t kim_dot(int cos_w, std::int32_t cos_n, std::int32_t cos_l, std::int
 
 std::int32_t ikedo_dot(int cos_w, std::int32_t g1, std::int32_t cos_n, std::int32_t cos_l,
                        std::int32_t c) {
-    const std::int64_t mul_c = std::int64_t{cos_n} * cos_l;          // x 2^-2cos_w
-    const std::int64_t sum_c = std::int64_t{c} - (1LL << cos_w);     // x 2^-cos_w
-    const std::int64_t mul_e = mul_c * sum_c;                        // x 2^-3cos_w
+    const std::int64_t mul_c = std::int64_t{cos_n} * cos_l;       // x 2^-2cos_w
+    const std::int64_t sum_c = std::int64_t{c} - (1LL << cos_w);  // x 2^-cos_w
+    const std::int64_t mul_e = mul_c * sum_c;                     // x 2^-3cos_w
     return round_shift(std::int64_t{g1} * (1LL << (2 * cos_w)) + mul_e, 2 * cos_w);
 }
 
@@ -120,12 +130,14 @@ FormulaModel::Lookups FormulaModel::lookup_angles(const AngleVector& v) const {
             return {v.alpha_n, v.alpha_l, (v.alpha_n - quarter) & m, (v.alpha_l - quarter) & m,
                     (v.beta_l - v.beta_n) & m};
         case Formula::ikedo:  // cos(aL - aN), cos aN, cos aL, cos(bL - bN)
-            return {(v.alpha_l - v.alpha_n) & m, v.alpha_n, v.alpha_l, (v.beta_l - v.beta_n) & m, 0};
+            return {(v.alpha_l - v.alpha_n) & m, v.alpha_n, v.alpha_l, (v.beta_l - v.beta_n) & m,
+                    0};
         case Formula::product_to_sum:
         case Formula::paper:  // SUM1 (G2), SUM2 (G1), SUM3 (C)
             return {(v.alpha_n + v.alpha_l) & m, (v.alpha_n - v.alpha_l) & m,
                     (v.beta_n - v.beta_l) & m, 0, 0};
-        case Formula::cartesian: break;
+        case Formula::cartesian:
+            break;
     }
     throw std::logic_error("FormulaModel::lookup_angles on the Cartesian formula");
 }
@@ -133,11 +145,16 @@ FormulaModel::Lookups FormulaModel::lookup_angles(const AngleVector& v) const {
 std::int32_t FormulaModel::combine(const std::int32_t* c) const {
     const int w = widths().cos_w;
     switch (formula_) {
-        case Formula::kim: return kim_dot(w, c[0], c[1], c[2], c[3], c[4]);
-        case Formula::ikedo: return ikedo_dot(w, c[0], c[1], c[2], c[3]);
-        case Formula::product_to_sum: return product_to_sum_dot(w, c[1], c[0], c[2]);
-        case Formula::paper: return combine_dot(w, c[1], c[0], c[2]);
-        case Formula::cartesian: break;
+        case Formula::kim:
+            return kim_dot(w, c[0], c[1], c[2], c[3], c[4]);
+        case Formula::ikedo:
+            return ikedo_dot(w, c[0], c[1], c[2], c[3]);
+        case Formula::product_to_sum:
+            return product_to_sum_dot(w, c[1], c[0], c[2]);
+        case Formula::paper:
+            return combine_dot(w, c[1], c[0], c[2]);
+        case Formula::cartesian:
+            break;
     }
     throw std::logic_error("FormulaModel::combine on the Cartesian formula");
 }

@@ -15,9 +15,9 @@ bool operator==(const StudyRegisters& a, const StudyRegisters& b) {
 
 std::string describe(const StudyRegisters& r) {
     std::ostringstream s;
-    s << "held " << std::hex << r.held << std::dec << " valid " << r.valid1 << r.valid2
-      << r.valid3 << " busy " << r.busy << " phase " << r.phase << " rd " << r.rd_valid << "/"
-      << r.rd_idx << " set " << r.set_valid << " cos";
+    s << "held " << std::hex << r.held << std::dec << " valid " << r.valid1 << r.valid2 << r.valid3
+      << " busy " << r.busy << " phase " << r.phase << " rd " << r.rd_valid << "/" << r.rd_idx
+      << " set " << r.set_valid << " cos";
     for (std::int32_t c : r.cos) s << " " << c;
     s << " stages " << r.stage_valid << " out " << r.out_valid << " dot " << r.dot;
     return s.str();
@@ -68,7 +68,8 @@ bool StudyCycleModel::in_ready(bool out_ready) const {
         return !regs_.valid1 || en2;
     }
     const bool adv = !(regs_.set_valid && !tk);
-    const bool last_issue = regs_.busy && adv && regs_.phase == static_cast<std::uint32_t>(lookups_ - 1);
+    const bool last_issue =
+        regs_.busy && adv && regs_.phase == static_cast<std::uint32_t>(lookups_ - 1);
     return !regs_.busy || last_issue;
 }
 
@@ -83,9 +84,9 @@ void StudyCycleModel::step(const BlockInputs& in) {
     const bool ready = in_ready(in.out_ready);
     const bool cos_valid = one_prom_ ? q.set_valid : q.valid3;
     const std::uint32_t w = static_cast<std::uint32_t>(formula_.widths().angle_w);
-    const std::uint64_t word =
-        (std::uint64_t{in.vector.alpha_n} << (3 * w)) | (std::uint64_t{in.vector.beta_n} << (2 * w)) |
-        (std::uint64_t{in.vector.alpha_l} << w) | in.vector.beta_l;
+    const std::uint64_t word = (std::uint64_t{in.vector.alpha_n} << (3 * w)) |
+                               (std::uint64_t{in.vector.beta_n} << (2 * w)) |
+                               (std::uint64_t{in.vector.alpha_l} << w) | in.vector.beta_l;
 
     // ---------------------------------------------------------- lookups
     const std::array<std::int32_t, 5> prom = prom_;  // before this edge
@@ -129,7 +130,8 @@ void StudyCycleModel::step(const BlockInputs& in) {
     for (int j = stages_; j >= 1; --j) {
         if (!stage_en(q.stage_valid, stages_, j, en_out)) continue;
         const bool in_valid = j == 1 ? cos_valid : ((q.stage_valid >> (j - 2)) & 1U) != 0;
-        regs_.stage_valid = (regs_.stage_valid & ~(1U << (j - 1))) | (in_valid ? 1U << (j - 1) : 0U);
+        regs_.stage_valid =
+            (regs_.stage_valid & ~(1U << (j - 1))) | (in_valid ? 1U << (j - 1) : 0U);
         stage_dot_[j - 1] = j == 1 ? result_now : stage_dot_[j - 2];
     }
     if (en_out) {

@@ -22,21 +22,35 @@ constexpr double kPi = 3.14159265358979323846;
 struct Vec {
     double x, y, z;
 };
-Vec operator+(Vec a, Vec b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-Vec operator-(Vec a, Vec b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-Vec operator*(double s, Vec a) { return {s * a.x, s * a.y, s * a.z}; }
-double length(Vec a) { return std::sqrt(a.x * a.x + a.y * a.y + a.z * a.z); }
-Vec normalize(Vec a) { return (1.0 / length(a)) * a; }
+Vec operator+(Vec a, Vec b) {
+    return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+Vec operator-(Vec a, Vec b) {
+    return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+Vec operator*(double s, Vec a) {
+    return {s * a.x, s * a.y, s * a.z};
+}
+double length(Vec a) {
+    return std::sqrt(a.x * a.x + a.y * a.y + a.z * a.z);
+}
+Vec normalize(Vec a) {
+    return (1.0 / length(a)) * a;
+}
 
 // Polar angles of a unit vector by eq. (4): y = sin a, x = cos a sin b, z = cos a cos b.
 struct Polar {
     double alpha, beta;
 };
-Polar to_polar(Vec n) { return {std::asin(std::clamp(n.y, -1.0, 1.0)), std::atan2(n.x, n.z)}; }
+Polar to_polar(Vec n) {
+    return {std::asin(std::clamp(n.y, -1.0, 1.0)), std::atan2(n.x, n.z)};
+}
 Vec from_polar(double alpha, double beta) {
     return {std::cos(alpha) * std::sin(beta), std::sin(alpha), std::cos(alpha) * std::cos(beta)};
 }
-double radians(double degrees) { return degrees * kPi / 180.0; }
+double radians(double degrees) {
+    return degrees * kPi / 180.0;
+}
 
 // A surface point seen through pixel (px, py): its normal and texture coordinates.
 struct Hit {
@@ -60,7 +74,8 @@ std::optional<Hit> intersect(Scene scene, double x, double y) {
         case Scene::torus: {
             // Torus R = 0.55, r = 0.28 in a plane tilted by 60 degrees about x;
             // sphere tracing along the ray (x, y, 2) -> -z.
-            const double big = 0.55, small = 0.28, c = std::cos(radians(60.0)), s = std::sin(radians(60.0));
+            const double big = 0.55, small = 0.28, c = std::cos(radians(60.0)),
+                         s = std::sin(radians(60.0));
             auto local = [&](Vec p) { return Vec{p.x, c * p.y - s * p.z, s * p.y + c * p.z}; };
             auto sdf = [&](Vec q) {
                 const double ring = std::sqrt(q.x * q.x + q.z * q.z) - big;
@@ -74,7 +89,8 @@ std::optional<Hit> intersect(Scene scene, double x, double y) {
                     const double len = std::sqrt(q.x * q.x + q.z * q.z);
                     const Vec centre{big * q.x / len, 0.0, big * q.z / len};
                     const Vec nl = normalize(q - centre);
-                    const Vec n{nl.x, c * nl.y + s * nl.z, -s * nl.y + c * nl.z};  // back to view space
+                    const Vec n{nl.x, c * nl.y + s * nl.z,
+                                -s * nl.y + c * nl.z};  // back to view space
                     return Hit{n, 0.5 + std::atan2(q.z, q.x) / (2 * kPi),
                                0.5 + std::atan2(q.y, len - big) / (2 * kPi)};
                 }
@@ -98,7 +114,8 @@ Bump bump_at(const RenderOptions& o, double u, double v) {
     }
     // Procedural dimples: h = 1/2 + 1/2 sin(16 pi u) sin(16 pi v).
     const double k = 16 * kPi;
-    return {0.5 * k * std::cos(k * u) * std::sin(k * v), 0.5 * k * std::sin(k * u) * std::cos(k * v)};
+    return {0.5 * k * std::cos(k * u) * std::sin(k * v),
+            0.5 * k * std::sin(k * u) * std::cos(k * v)};
 }
 
 // The dot products of one engine for a batch of angle-code pairs, in order.
@@ -167,10 +184,13 @@ RenderResult render(const RenderOptions& o, Engine engine, const Progress& progr
     r.intensity.assign(static_cast<std::size_t>(o.size) * o.size, -1.0F);
 
     // Light, viewer and half vector as codes (the same for every pixel).
-    const std::uint32_t la = angle_code(radians(o.light_alpha)), lb = angle_code(radians(o.light_beta));
-    const std::uint32_t va = angle_code(radians(o.view_alpha)), vb = angle_code(radians(o.view_beta));
+    const std::uint32_t la = angle_code(radians(o.light_alpha)),
+                        lb = angle_code(radians(o.light_beta));
+    const std::uint32_t va = angle_code(radians(o.view_alpha)),
+                        vb = angle_code(radians(o.view_beta));
     auto code_rad = [](std::uint32_t c) { return c * 2 * kPi / kWidths.angle_codes(); };
-    const Vec lv = from_polar(code_rad(la), code_rad(lb)), vv = from_polar(code_rad(va), code_rad(vb));
+    const Vec lv = from_polar(code_rad(la), code_rad(lb)),
+              vv = from_polar(code_rad(va), code_rad(vb));
     const Polar hp = to_polar(normalize(lv + vv));
     const std::uint32_t ha = angle_code(hp.alpha), hb = angle_code(hp.beta);
 
@@ -209,11 +229,13 @@ RenderResult render(const RenderOptions& o, Engine engine, const Progress& progr
             if (!ct) {
                 spec = std::pow(nh, o.shininess);
             } else {
-                const double nv = d[per_pixel * i + 2], hl = d[per_pixel * i + 3], hv = d[per_pixel * i + 4];
+                const double nv = d[per_pixel * i + 2], hl = d[per_pixel * i + 3],
+                             hv = d[per_pixel * i + 4];
                 if (nv > 0 && hv > 0) {
                     const double m2 = o.roughness * o.roughness, nh2 = nh * nh;
                     const double dist = std::exp((nh2 - 1) / (m2 * nh2)) / (kPi * m2 * nh2 * nh2);
-                    const double fres = o.fresnel + (1 - o.fresnel) * std::pow(1 - std::clamp(hl, 0.0, 1.0), 5);
+                    const double fres =
+                        o.fresnel + (1 - o.fresnel) * std::pow(1 - std::clamp(hl, 0.0, 1.0), 5);
                     const double geom = std::min({1.0, 2 * nh * nv / hv, 2 * nh * nl / hv});
                     spec = dist * fres * geom / (4 * nv);  // D F G / (4 N.L N.V), times N.L
                 }
@@ -221,8 +243,10 @@ RenderResult render(const RenderOptions& o, Engine engine, const Progress& progr
         }
         const double diffuse = std::max(nl, 0.0);
         r.intensity[lit[i]] = static_cast<float>(kd * diffuse + ks * spec);
-        std::uint8_t* p = r.image.at(static_cast<int>(lit[i] % o.size), static_cast<int>(lit[i] / o.size));
-        for (int c = 0; c < 3; ++c) p[c] = to_byte(albedo[c] * (ambient + kd * diffuse) + ks * spec);
+        std::uint8_t* p =
+            r.image.at(static_cast<int>(lit[i] % o.size), static_cast<int>(lit[i] / o.size));
+        for (int c = 0; c < 3; ++c)
+            p[c] = to_byte(albedo[c] * (ambient + kd * diffuse) + ks * spec);
     }
     for (int py = 0; py < o.size; ++py) {
         for (int px = 0; px < o.size; ++px) {
@@ -248,7 +272,8 @@ double psnr(const RgbImage& a, const RgbImage& b) {
 
 int worst_difference(const RgbImage& a, const RgbImage& b) {
     int worst = 0;
-    for (std::size_t i = 0; i < a.rgb.size(); ++i) worst = std::max(worst, std::abs(a.rgb[i] - b.rgb[i]));
+    for (std::size_t i = 0; i < a.rgb.size(); ++i)
+        worst = std::max(worst, std::abs(a.rgb[i] - b.rgb[i]));
     return worst;
 }
 

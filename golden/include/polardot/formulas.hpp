@@ -30,21 +30,28 @@ std::optional<Formula> parse_formula(const std::string& name);
 // Cosine reads per result (0 for Cartesian) and multipliers in the arithmetic.
 constexpr int formula_lookups(Formula f) {
     switch (f) {
-        case Formula::cartesian: return 0;
-        case Formula::kim: return 5;
-        case Formula::ikedo: return 4;
+        case Formula::cartesian:
+            return 0;
+        case Formula::kim:
+            return 5;
+        case Formula::ikedo:
+            return 4;
         case Formula::product_to_sum:
-        case Formula::paper: return 3;
+        case Formula::paper:
+            return 3;
     }
     return 0;
 }
 constexpr int formula_multipliers(Formula f) {
     switch (f) {
         case Formula::cartesian:
-        case Formula::kim: return 3;
-        case Formula::ikedo: return 2;
+        case Formula::kim:
+            return 3;
+        case Formula::ikedo:
+            return 2;
         case Formula::product_to_sum:
-        case Formula::paper: return 1;
+        case Formula::paper:
+            return 1;
     }
     return 0;
 }
@@ -94,7 +101,8 @@ private:
     Formula formula_;
     CosTable table_;
     std::vector<double> cos_, sin_;  // of every angle code, for the Cartesian components
-    std::vector<CartesianVector> cart_;  // every (alpha, beta) when ANGLE_W <= 10: index alpha << angle_w | beta
+    std::vector<CartesianVector>
+        cart_;  // every (alpha, beta) when ANGLE_W <= 10: index alpha << angle_w | beta
 };
 
 }  // namespace polardot

@@ -47,7 +47,7 @@ public:
     int clocks_per_result() const { return one_prom_ ? lookups_ : 1; }
 
 private:
-    bool take(bool out_ready) const;  // the arithmetic takes cos_q this edge
+    bool take(bool out_ready) const;                         // the arithmetic takes cos_q this edge
     std::uint32_t address(std::uint64_t held, int k) const;  // angle code of lookup k
 
     const FormulaModel& formula_;

@@ -32,9 +32,9 @@ struct RenderOptions {
 
 struct RenderResult {
     RgbImage image{0, 0};
-    std::vector<float> intensity;     // linear, per pixel (negative: background)
-    std::uint64_t dot_products = 0;   // computed by the engine
-    std::uint64_t rtl_mismatches = 0; // RTL results that differed from the golden model
+    std::vector<float> intensity;      // linear, per pixel (negative: background)
+    std::uint64_t dot_products = 0;    // computed by the engine
+    std::uint64_t rtl_mismatches = 0;  // RTL results that differed from the golden model
     std::uint64_t rtl_clocks = 0;
 };
 

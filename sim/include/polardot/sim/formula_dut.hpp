@@ -12,9 +12,9 @@
 
 #include "polardot/fig2_cycle_model.hpp"
 #include "polardot/formulas.hpp"
-#include "polardot/study_cycle_model.hpp"
 #include "polardot/sim/fig2_dut.hpp"
 #include "polardot/sim/harness.hpp"
+#include "polardot/study_cycle_model.hpp"
 
 namespace polardot::sim {
 
@@ -27,7 +27,8 @@ std::uint64_t verilated_bits(const VlWide<Words>& v, int lo, int width) {
     std::uint64_t r = 0;
     for (int b = 0; b < width; ++b) {
         const int i = lo + b;
-        r |= static_cast<std::uint64_t>((v[static_cast<std::size_t>(i / 32)] >> (i % 32)) & 1U) << b;
+        r |= static_cast<std::uint64_t>((v[static_cast<std::size_t>(i / 32)] >> (i % 32)) & 1U)
+             << b;
     }
     return r;
 }
