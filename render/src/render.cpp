@@ -124,13 +124,13 @@ std::vector<double> dots(Engine engine, const std::vector<AngleVector>& pairs, R
     std::vector<double> out;
     out.reserve(pairs.size());
     const double lsb = std::ldexp(1.0, -kWidths.cos_w);
-    const GoldenModel golden(kWidths);
     if (engine == Engine::exact) {
         const ExactTable exact(kWidths);
         for (const AngleVector& v : pairs) out.push_back(exact.dot(v));
         r.dot_products += pairs.size();
         return out;
     }
+    const GoldenModel golden(kWidths);  // the golden engine, and the RTL's scoreboard
     if (engine == Engine::golden) {
         for (const AngleVector& v : pairs) out.push_back(golden.dot(v) * lsb);
         r.dot_products += pairs.size();
