@@ -89,7 +89,9 @@ add_library(polardot_sim STATIC
     sim/src/scoreboard.cpp
     sim/src/stream.cpp
     sim/src/vector_io.cpp
-    sim/src/summary.cpp)
+    sim/src/summary.cpp
+    sim/src/bench_figure.cpp
+    sim/src/exhaustive.cpp)
 target_include_directories(polardot_sim PUBLIC sim/include)
 target_link_libraries(polardot_sim PUBLIC polardot_golden CLI11::CLI11 PRIVATE polardot_warnings)
 
@@ -195,6 +197,59 @@ target_link_libraries(polardot_scmodels PUBLIC Threads::Threads)
 
 add_executable(polardot-sim sim/polardot_sim.cpp)
 target_link_libraries(polardot-sim PRIVATE polardot_sim polardot_vmodels CLI11::CLI11 polardot_warnings)
+
+add_executable(polardot-bench sim/polardot_bench.cpp)
+target_link_libraries(polardot-bench PRIVATE polardot_sim polardot_vmodels CLI11::CLI11 polardot_warnings)
+
+# The pipelined block built with other Verilator and compiler options, for
+# `make bench` only (not built by default): scripts/bench.py times each with
+# the same loops and keeps the figures in docs/performance.md.
+# polardot_bench_variant(NAME "VERILATOR ARGS" "C++ FLAGS")
+set(POLARDOT_PGO "" CACHE STRING "Profile-guided build of the 'pgo' bench variant: generate or use")
+set(POLARDOT_PGO_DIR "${CMAKE_BINARY_DIR}/pgo-profile" CACHE PATH "Where the PGO profile goes")
+function(polardot_bench_variant name vargs cxxflags)
+  set(exe polardot-bench-variant-${name})
+  string(REPLACE "-" "_" cname ${name})
+  add_executable(${exe} EXCLUDE_FROM_ALL sim/polardot_bench_variant.cpp)
+  separate_arguments(vlist UNIX_COMMAND "${vargs}")
+  separate_arguments(clist UNIX_COMMAND "${cxxflags}")
+  verilate(${exe}
+    SOURCES ${POLARDOT_RTL_COMMON} ${POLARDOT_RTL_DIR}/polardot_pipe.v
+    TOP_MODULE polardot_pipe
+    PREFIX Vbench_${cname}
+    OPT_FAST ${clist} OPT_SLOW ${clist} OPT_GLOBAL ${clist}
+    VERILATOR_ARGS ${vlist} --timescale 1ns/1ns -GANGLE_W=12 -GCOS_W=12
+                   "-GPROM_FILE=\"${POLARDOT_PROM_DIR}/polardot_cos_a12_c12.hex\"")
+  target_compile_definitions(${exe} PRIVATE POLARDOT_TRACE=0
+      POLARDOT_VARIANT_HEADER="Vbench_${cname}.h"
+      POLARDOT_VARIANT_ROOT="Vbench_${cname}___024root.h" POLARDOT_VARIANT_CLASS=Vbench_${cname}
+      POLARDOT_VARIANT_NAME="${name}")
+  target_compile_options(${exe} PRIVATE ${clist})
+  target_link_options(${exe} PRIVATE ${clist})
+  target_include_directories(${exe} SYSTEM PRIVATE
+      ${VERILATOR_ROOT}/include ${VERILATOR_ROOT}/include/vltstd)
+  # (no polardot_warnings: the target compiles Verilator's runtime too)
+  target_link_libraries(${exe} PRIVATE polardot_sim CLI11::CLI11 Threads::Threads)
+  set_property(GLOBAL APPEND PROPERTY POLARDOT_BENCH_VARIANTS ${exe})
+  file(APPEND ${CMAKE_BINARY_DIR}/bench-variants.txt "${name}|${vargs}|${cxxflags}\n")
+endfunction()
+file(WRITE ${CMAKE_BINARY_DIR}/bench-variants.txt "")
+set(POLARDOT_PROJECT_VARGS "-O3 --x-assign fast")
+polardot_bench_variant(verilator-defaults "" "")
+polardot_bench_variant(project "${POLARDOT_PROJECT_VARGS}" "")
+polardot_bench_variant(x-initial-fast "${POLARDOT_PROJECT_VARGS} --x-initial fast" "")
+polardot_bench_variant(cxx-O2 "${POLARDOT_PROJECT_VARGS}" "-O2")
+polardot_bench_variant(march-native "${POLARDOT_PROJECT_VARGS}" "-march=native")
+if(POLARDOT_PGO STREQUAL "generate")
+  polardot_bench_variant(pgo "${POLARDOT_PROJECT_VARGS}" "-fprofile-generate -fprofile-dir=${POLARDOT_PGO_DIR}")
+elseif(POLARDOT_PGO STREQUAL "use")
+  polardot_bench_variant(pgo "${POLARDOT_PROJECT_VARGS}" "-fprofile-use -fprofile-dir=${POLARDOT_PGO_DIR} -Wno-missing-profile")
+endif()
+get_property(POLARDOT_BENCH_VARIANT_TARGETS GLOBAL PROPERTY POLARDOT_BENCH_VARIANTS)
+add_custom_target(bench-variants DEPENDS ${POLARDOT_BENCH_VARIANT_TARGETS})
+
+add_executable(polardot-verify sim/polardot_verify.cpp)
+target_link_libraries(polardot-verify PRIVATE polardot_sim polardot_vmodels CLI11::CLI11 polardot_warnings)
 
 add_executable(polardot-sim-sc sim/polardot_sim_sc.cpp)
 target_link_libraries(polardot-sim-sc PRIVATE polardot_sim polardot_scmodels CLI11::CLI11 polardot_warnings)

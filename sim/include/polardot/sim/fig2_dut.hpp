@@ -121,6 +121,7 @@ public:
     }
     void eval() { harness_.eval(); }
     void tick() { harness_.tick(); }
+    void tick_settled() { harness_.tick_settled(); }  // eval() was called since set_inputs()
     std::uint64_t clocks() const { return harness_.clocks(); }
 
     bool in_ready() const { return harness_.top().in_ready_o != 0; }

@@ -97,9 +97,17 @@ public:
 
     // One clock period of 10 ns: the inputs set since the last tick settle
     // with clk low at +1 ns, rising edge at +5 ns, falling edge at +10 ns.
+    // After tick() the outputs are those after the rising edge.
     void tick() {
-        context_->timeInc(1);
         model_->eval();
+        tick_settled();
+    }
+
+    // tick() for a caller that has called eval() since it last set an
+    // input (to read in_ready or out_valid before the edge): the same
+    // clock and the same trace, one evaluation fewer.
+    void tick_settled() {
+        context_->timeInc(1);
         dump();
         context_->timeInc(4);
         model_->clk_i = 1;
@@ -107,12 +115,24 @@ public:
         dump();
         context_->timeInc(5);
         model_->clk_i = 0;
-        model_->eval();
-        dump();
+        // No logic of these blocks moves on the falling edge, so without a
+        // trace the edge is left for the next eval() to see together with
+        // the next inputs: two evaluations a clock instead of three.
+        if (tracing()) {
+            model_->eval();
+            dump();
+        }
         ++clocks_;
     }
 
 private:
+    bool tracing() const {
+#if POLARDOT_TRACE
+        return trace_ != nullptr;
+#else
+        return false;
+#endif
+    }
     void dump() {
 #if POLARDOT_TRACE
         if (trace_ && clocks_ >= window_.from_clock && clocks_ < window_.to_clock) {

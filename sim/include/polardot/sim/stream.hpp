@@ -3,7 +3,7 @@
 // when a cycle model is given, compares every register on every clock.
 //
 // Dut needs: set_inputs(BlockInputs), eval(), in_ready(), out_valid(), dot(),
-// tick(), clocks(), registers().  CycleModel needs: step(BlockInputs),
+// tick_settled(), clocks(), registers().  CycleModel needs: step(BlockInputs),
 // in_ready(), registers() of the same type as Dut's.
 #pragma once
 
@@ -163,7 +163,7 @@ StreamReport run_stream(Dut& dut, CycleModel* model, const Reference& golden,
             progress = true;
         }
 
-        dut.tick();
+        dut.tick_settled();  // the pins have not changed since dut.eval()
         if (model) {
             model->step(applied);
             if (!(dut.registers() == model->registers())) {

@@ -1,0 +1,58 @@
+// The figures of polardot-bench: a rate per repetition, the median of
+// them, and the fingerprint of the results (no Verilator here, so the
+// timing code and the golden model's figure build without a model).
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <functional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "polardot/golden.hpp"
+
+namespace polardot::sim {
+
+// The fingerprint of a result stream: FNV-1a taken a 32-bit word at a
+// time (one multiply a result, so that it costs the golden model's loop
+// little).  Equal result streams give equal fingerprints.
+class Fingerprint {
+public:
+    void add(std::int32_t word) {
+        hash_ = (hash_ ^ static_cast<std::uint32_t>(word)) * 0x100000001B3ULL;
+    }
+    std::uint64_t value() const { return hash_; }
+
+private:
+    std::uint64_t hash_ = 0xCBF29CE484222325ULL;
+};
+
+struct BenchFigure {
+    std::string name;             // "bare/pipe", "check/seq", ...
+    std::uint64_t results = 0;    // per repetition (all threads together)
+    std::vector<double> rates;    // results per second, one per repetition
+    std::uint64_t fingerprint = 0;
+    bool passed = true;           // every result checked matched (checking cases)
+
+    double median() const {
+        std::vector<double> r = rates;
+        std::sort(r.begin(), r.end());
+        const std::size_t n = r.size();
+        return n == 0 ? 0.0 : (n % 2 ? r[n / 2] : 0.5 * (r[n / 2 - 1] + r[n / 2]));
+    }
+    double lowest() const { return rates.empty() ? 0.0 : *std::min_element(rates.begin(), rates.end()); }
+    double highest() const { return rates.empty() ? 0.0 : *std::max_element(rates.begin(), rates.end()); }
+};
+
+// One line a script can read: name, results, median, min, max, reps, pass.
+void print_figure(std::ostream& os, const BenchFigure& f);
+
+// Times `run` (which returns a fingerprint and sets *passed) `reps` times.
+BenchFigure time_case(const std::string& name, std::uint64_t results, int reps,
+                      const std::function<std::uint64_t(bool* passed)>& run);
+
+// The golden model alone: dot() of every vector (the table is built once).
+BenchFigure bench_golden(const Widths& widths, const std::vector<AngleVector>& vectors, int reps);
+
+}  // namespace polardot::sim

@@ -1,0 +1,183 @@
+// The loops polardot-bench times and polardot-verify runs.
+//
+// bare_loop: the practical limit of a Verilated block, with nothing but the
+// pins driven (input always valid, output always ready) and the results
+// folded into a checksum so the compiler cannot drop them.
+//
+// StreamChecker: the same drive with every result compared bit for bit
+// against an expectation queued when its vector was taken (a ring, since
+// with output always ready no more than the block's depth is in flight).
+// polardot-verify's exhaustive sweep is this, on every input.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <stdexcept>
+#include <vector>
+
+#include "polardot/golden.hpp"
+#include "polardot/sim/bench_figure.hpp"
+#include "polardot/reference.hpp"
+#include "polardot/sim/fig2_dut.hpp"
+
+namespace polardot::sim {
+
+// Runs the vectors through the block with no checking; returns the
+// fingerprint of the results in output order.
+template <class Dut>
+std::uint64_t bare_loop(Dut& dut, const std::vector<AngleVector>& vectors, int cos_w) {
+    auto& h = dut.harness();
+    auto& t = h.top();
+    const std::size_t n = vectors.size();
+    std::size_t next = 0;
+    std::size_t done = 0;
+    Fingerprint fp;
+    t.rst_ni = 1;
+    t.out_ready_i = 1;
+    while (done < n) {
+        const bool offer = next < n;
+        if (offer) {
+            const AngleVector& v = vectors[next];
+            t.alpha_n_i = v.alpha_n;
+            t.beta_n_i = v.beta_n;
+            t.alpha_l_i = v.alpha_l;
+            t.beta_l_i = v.beta_l;
+        }
+        t.in_valid_i = offer ? 1 : 0;
+        h.eval();
+        if (offer && t.in_ready_o) ++next;
+        if (t.out_valid_o) {
+            fp.add(sign_extend(t.dot_o, cos_w + 2));
+            ++done;
+        }
+        h.tick_settled();
+    }
+    return fp.value();
+}
+
+// Expected results in flight, oldest first.
+template <class Expected, std::size_t Capacity = 16>
+class ResultRing {
+public:
+    void push(const Expected& e) {
+        if (size_ == Capacity) throw std::logic_error("ResultRing: more results in flight than the block holds");
+        slots_[(head_ + size_) % Capacity] = e;
+        ++size_;
+    }
+    bool empty() const { return size_ == 0; }
+    std::size_t size() const { return size_; }
+    Expected pop() {
+        const Expected e = slots_[head_];
+        head_ = (head_ + 1) % Capacity;
+        --size_;
+        return e;
+    }
+
+private:
+    std::array<Expected, Capacity> slots_{};
+    std::size_t head_ = 0;
+    std::size_t size_ = 0;
+};
+
+// What a checked sweep found.
+struct SweepResult {
+    std::uint64_t vectors = 0;     // taken by the block
+    std::uint64_t results = 0;     // left it
+    std::uint64_t mismatches = 0;  // results that differ, plus spurious and lost ones
+    AngleVector first_bad{};       // the first mismatching vector
+    std::int32_t first_got = 0;    // what the block gave for it
+    std::int32_t first_want = 0;   // what was expected
+    double worst_lsb = 0.0;        // largest |result - exact| in LSB (with an ExactTable)
+    AngleVector worst_vector{};
+    std::uint64_t fingerprint = 0;  // of the results in output order
+    std::uint64_t clocks = 0;
+};
+
+// Feeds vector_at(0) .. vector_at(count - 1) through the block (input always
+// offered, output always ready), and compares each result with expect(v),
+// computed when v was taken.  With `exact`, measures the error against the
+// exact dot product too.  A result with nothing expected, or an expected one
+// that never comes within idle_limit clocks, counts as a mismatch.
+// after_edge(v) is called after each edge that took a vector v, for probes
+// of the registers it just loaded.
+struct NoProbeAfterEdge {
+    void operator()(const AngleVector&) const {}
+};
+template <class Dut, class VectorAt, class Expect, class AfterEdge = NoProbeAfterEdge>
+SweepResult checked_sweep(Dut& dut, std::uint64_t count, VectorAt vector_at, Expect expect,
+                          const ExactTable* exact, int cos_w, AfterEdge after_edge = {},
+                          std::uint64_t idle_limit = 64) {
+    struct InFlight {
+        AngleVector vector;
+        std::int32_t want;
+    };
+    ResultRing<InFlight> ring;
+    auto& h = dut.harness();
+    auto& t = h.top();
+    SweepResult r;
+    Fingerprint fp;
+    std::uint64_t idle = 0;
+    AngleVector v = count ? vector_at(0) : AngleVector{};
+    auto note_bad = [&](const AngleVector& bad, std::int32_t got, std::int32_t want) {
+        if (r.mismatches++ == 0) {
+            r.first_bad = bad;
+            r.first_got = got;
+            r.first_want = want;
+        }
+    };
+    t.rst_ni = 1;
+    t.out_ready_i = 1;
+    while (r.vectors < count || !ring.empty()) {
+        const bool offer = r.vectors < count;
+        t.alpha_n_i = v.alpha_n;
+        t.beta_n_i = v.beta_n;
+        t.alpha_l_i = v.alpha_l;
+        t.beta_l_i = v.beta_l;
+        t.in_valid_i = offer ? 1 : 0;
+        h.eval();
+        bool progress = false;
+        if (t.out_valid_o) {
+            const std::int32_t got = sign_extend(t.dot_o, cos_w + 2);
+            fp.add(got);
+            ++r.results;
+            if (ring.empty()) {
+                note_bad(AngleVector{}, got, 0);  // spurious
+            } else {
+                const InFlight f = ring.pop();
+                if (got != f.want) note_bad(f.vector, got, f.want);
+                if (exact) {
+                    const double e = exact->error_lsb(f.vector, got);
+                    if (e > r.worst_lsb) {
+                        r.worst_lsb = e;
+                        r.worst_vector = f.vector;
+                    }
+                }
+            }
+            progress = true;
+        }
+        const bool took = offer && t.in_ready_o;
+        if (took) {
+            ring.push({v, expect(v)});
+            progress = true;
+        }
+        h.tick_settled();
+        if (took) {
+            after_edge(v);
+            ++r.vectors;
+            if (r.vectors < count) v = vector_at(r.vectors);
+        }
+        ++r.clocks;
+        idle = progress ? 0 : idle + 1;
+        if (idle > idle_limit) {
+            while (!ring.empty()) {
+                const InFlight f = ring.pop();
+                note_bad(f.vector, 0, f.want);  // lost
+            }
+            break;
+        }
+    }
+    r.fingerprint = fp.value();
+    return r;
+}
+
+}  // namespace polardot::sim
