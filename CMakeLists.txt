@@ -331,6 +331,16 @@ if(BUILD_TESTING)
   set_tests_properties(sc.random_no_stalls_3_clocks_per_result PROPERTIES
                        PASS_REGULAR_EXPRESSION "clocks per result   3.00.*PASS: 100000 results, 0 mismatches")
 
+  # The exhaustive sweep's logic, shards, restarts and merge (on the 8/8
+  # space), and the bench loops' result streams.
+  add_executable(test_verify tb/test_verify.cpp)
+  target_link_libraries(test_verify PRIVATE polardot_sim polardot_catch_main polardot_warnings)
+  target_compile_definitions(test_verify PRIVATE
+      POLARDOT_VERIFY_EXE="$<TARGET_FILE:polardot-verify>"
+      POLARDOT_BENCH_EXE="$<TARGET_FILE:polardot-bench>")
+  add_dependencies(test_verify polardot-verify polardot-bench)
+  catch_discover_tests(test_verify TEST_PREFIX "verify: " PROPERTIES TIMEOUT 600)
+
   add_executable(test_hostile tb/test_hostile.cpp)
   target_link_libraries(test_hostile PRIVATE polardot_catch_main polardot_warnings)
   target_compile_definitions(test_hostile PRIVATE
