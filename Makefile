@@ -7,7 +7,7 @@ PROM    := $(BUILD)/polardot-prom
 SEED    ?= 1
 RANDOM_VECTORS ?= 100000
 
-.PHONY: help deps configure build test test-sanitize fuzz formal soak sim sim-sc wave wave-fst wave-png prom lint synth report render clean
+.PHONY: help deps configure build test test-sanitize fuzz formal soak sim sim-sc wave wave-fst wave-png prom lint synth report render bench verify-exhaustive clean
 
 help:
 	@echo "polardot make targets:"
@@ -30,6 +30,10 @@ help:
 	@echo "               its double-precision reference and error map -> docs/render*.png"
 	@echo "  make report  the cost study: every formula's block synthesized, placed and routed"
 	@echo "               (HX8K, UP5K), accuracy, chart -> docs/hardware.md (about 8 min after the build)"
+	@echo "  make bench   results per second: golden model, Verilated blocks bare and checked, VCD/FST,"
+	@echo "               SystemC, Icarus, 1-2 threads, Verilator option variants -> docs/performance.md"
+	@echo "  make verify-exhaustive  the pipelined block against the golden model on all 2^36 distinct"
+	@echo "               inputs at 12/12, all cores (SHARD=$(SHARD), VERIFY_DIR=$(VERIFY_DIR)); resumes"
 	@echo "  make clean   remove $(BUILD)/"
 	@echo "Variables: BUILD=$(BUILD) JOBS=$(JOBS) SEED=$(SEED)"
 	@echo "sim and test install missing Debian packages first (as root; else they print the command)."
@@ -123,5 +127,20 @@ report: build
 	python3 scripts/report.py --build $(BUILD) --cost $(BUILD)/cost --sweep $(BUILD)/cost-sweep \
 	  --out docs/hardware.md --png docs/hardware.png
 
+# Performance (docs/performance.md): every figure the median of repeated
+# runs, measured in one go so the ratios compare like with like.
+bench: build
+	python3 scripts/bench.py --build $(BUILD) --jobs $(JOBS) --pgo-build $(BUILD)-pgo
+
+# Every distinct input at 12/12 (docs/performance.md): the SUM3 test, then
+# 4096 units on all cores, each unit's record synced to VERIFY_DIR so that
+# running it again resumes; SHARD=K/N runs one slice.  A whole pass that
+# passes is recorded in docs/verify-exhaustive.json.
+VERIFY_DIR ?= $(BUILD)/verify
+SHARD ?= 1/1
+verify-exhaustive: build
+	$(BUILD)/polardot-verify --out $(VERIFY_DIR) --shard $(SHARD) --threads $(JOBS)
+	@if [ "$(SHARD)" = "1/1" ]; then python3 scripts/bench.py --record-verify $(VERIFY_DIR); fi
+
 clean:
-	rm -rf $(BUILD)
+	rm -rf $(BUILD) $(BUILD)-pgo

@@ -5,12 +5,14 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <string>
 #include <vector>
 
 #include "polardot/sim/bench_cases.hpp"
 #include "polardot/sim/fig2_models.hpp"
+#include "polardot/sim/vector_io.hpp"
 
 namespace {
 
@@ -31,6 +33,7 @@ int main(int argc, char** argv) {
     std::uint64_t seed = 1;
     std::vector<std::string> only;
     std::string trace_dir = ".";
+    std::string input;
     app.add_option("--vectors", count, "random vectors per run")->check(CLI::Range(1, 100000000));
     app.add_option("--trace-vectors", trace_count, "vectors per run with a waveform")
         ->check(CLI::Range(1, 10000000));
@@ -42,6 +45,10 @@ int main(int argc, char** argv) {
     app.add_option("--only", only,
                    "figures to run, by group: golden bare sweep check vcd fst threads "
                    "(default: all)");
+    app.add_option("--input", input,
+                   "CSV of angle codes to use instead of --vectors random ones (as polardot-sim "
+                   "reads)")
+        ->check(CLI::ExistingFile);
     app.add_option("--trace-dir", trace_dir, "where the VCD and FST runs write (overwritten)")
         ->check(CLI::ExistingDirectory);
     try {
@@ -59,10 +66,26 @@ int main(int argc, char** argv) {
 
     using namespace polardot;
     using namespace polardot::sim;
-    const std::vector<AngleVector> vectors = random_vectors(kWidths, count, seed);
-    const std::vector<AngleVector> traced(vectors.begin(),
-                                          vectors.begin() + static_cast<std::ptrdiff_t>(
-                                                                std::min(trace_count, count)));
+    std::vector<AngleVector> vectors;
+    if (input.empty()) {
+        vectors = random_vectors(kWidths, count, seed);
+    } else {
+        try {
+            std::ifstream in(input);
+            vectors = read_vectors(in, input, kWidths, parse_unit("code"));
+        } catch (const std::exception& e) {
+            std::cerr << "polardot-bench: " << e.what() << '\n';
+            return 2;
+        }
+        if (vectors.empty()) {
+            std::cerr << "polardot-bench: " << input << " holds no vectors\n";
+            return 2;
+        }
+        count = vectors.size();
+    }
+    const std::vector<AngleVector> traced(
+        vectors.begin(),
+        vectors.begin() + static_cast<std::ptrdiff_t>(std::min(trace_count, count)));
     bool all_passed = true;
     auto report = [&](const BenchFigure& f) {
         print_figure(std::cout, f);
@@ -77,6 +100,10 @@ int main(int argc, char** argv) {
     if (wanted("bare")) {
         report(bench_bare<PipeModel_a12_c12, PipeDesign>("bare/pipe", kWidths, vectors, reps));
         report(bench_bare<Fig2Model_a12_c12, Fig2Design>("bare/seq", kWidths, vectors, reps));
+        report(bench_bare<PipeModel_a12_c12, PipeDesign>("bare4/pipe", kWidths, vectors, reps,
+                                                         true));
+        report(bench_bare<Fig2Model_a12_c12, Fig2Design>("bare4/seq", kWidths, vectors, reps,
+                                                         true));
     }
     if (wanted("sweep")) {
         report(bench_sweep<PipeModel_a12_c12, PipeDesign>("sweep/pipe", kWidths, vectors, reps));

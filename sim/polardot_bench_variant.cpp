@@ -18,9 +18,10 @@ constexpr polardot::Widths kWidths{12, 12};
 }  // namespace
 
 int main(int argc, char** argv) {
-    CLI::App app{"polardot-bench-variant: the pipelined block (12/12) built as " POLARDOT_VARIANT_NAME
-                 "\n(the options are listed in bench-variants.txt in the build directory),\n"
-                 "timed bare, swept and checked."};
+    CLI::App app{
+        "polardot-bench-variant: the pipelined block (12/12) built as " POLARDOT_VARIANT_NAME
+        "\n(the options are listed in bench-variants.txt in the build directory),\n"
+        "timed bare, swept and checked."};
     std::uint64_t count = 1000000;
     int reps = 5;
     std::uint64_t seed = 1;

@@ -125,8 +125,9 @@ void print_progress(std::FILE* f, bool tty, const ShardSpec& shard, std::uint64_
     const double rate = elapsed > 0 ? static_cast<double>(vectors_now) / elapsed : 0.0;
     const double eta =
         done_now ? elapsed / static_cast<double>(done_now) * static_cast<double>(left) : 0.0;
-    std::fprintf(f, "%sverify %s: %llu/%llu units (%.1f%%), %llu mismatches, %.3g vectors/s, "
-                    "elapsed %s, ETA %s%s",
+    std::fprintf(f,
+                 "%sverify %s: %llu/%llu units (%.1f%%), %llu mismatches, %.3g vectors/s, "
+                 "elapsed %s, ETA %s%s",
                  tty ? "\r" : "", shard.text().c_str(), static_cast<unsigned long long>(done),
                  static_cast<unsigned long long>(total),
                  100.0 * static_cast<double>(done) / static_cast<double>(total ? total : 1),
@@ -147,7 +148,8 @@ int run_shard(const VerifyOptions& o) {
     if (o.sum3 && o.shard.index == 1) {
         const auto known = read_sum3(o.out, w);
         if (known && known->passed(w)) {
-            std::fprintf(stderr, "verify: SUM3 test on record: %s\n", format_sum3(w, *known).c_str());
+            std::fprintf(stderr, "verify: SUM3 test on record: %s\n",
+                         format_sum3(w, *known).c_str());
         } else {
             std::fprintf(stderr, "verify: SUM3 test, every (beta_n, beta_l) pair ...\n");
             const Sum3Record s = run_sum3<Model>(o);
@@ -185,9 +187,10 @@ int run_shard(const VerifyOptions& o) {
     std::condition_variable cv;
     std::deque<UnitRecord> finished;
     std::string worker_error;
-    const unsigned threads =
-        static_cast<unsigned>(std::min<std::size_t>(o.threads, std::max<std::size_t>(todo.size(), 1)));
+    const unsigned threads = static_cast<unsigned>(
+        std::min<std::size_t>(o.threads, std::max<std::size_t>(todo.size(), 1)));
     std::vector<std::thread> pool;
+    pool.reserve(threads);
     for (unsigned k = 0; k < threads; ++k) {
         pool.emplace_back([&] {
             try {
@@ -285,7 +288,8 @@ int main(int argc, char** argv) {
         ->check(CLI::IsMember({"12:12", "8:8", "10:14"}));
     app.add_option("--out", o.out, "directory of the shard logs and the summary")->required();
     app.add_option("--shard", shard, "run the K-th of N shards (K/N), e.g. a job array's index");
-    app.add_option("--threads", o.threads, "model instances on as many threads (default: all cores)")
+    app.add_option("--threads", o.threads,
+                   "model instances on as many threads (default: all cores)")
         ->check(CLI::Range(1U, 1024U));
     app.add_option("--max-units", o.max_units, "stop after this many units (0: no limit)");
     app.add_option("--progress-every", o.progress_every,

@@ -45,8 +45,8 @@ Run verify(const std::string& args) {
 
 // A fresh directory for one test's logs.
 std::string fresh_dir(const std::string& name) {
-    const fs::path d = fs::temp_directory_path() /
-                       ("polardot-verify-" + name + "-" + std::to_string(::getpid()));
+    const fs::path d =
+        fs::temp_directory_path() / ("polardot-verify-" + name + "-" + std::to_string(::getpid()));
     fs::remove_all(d);
     fs::create_directories(d);
     return d.string();
@@ -247,8 +247,8 @@ TEST_CASE("logs of another split or other widths are refused") {
 
 TEST_CASE("bad options get a message and exit status 2") {
     const std::string dir = fresh_dir("options");
-    for (const char* bad : {"--shard 0/3", "--shard 4/3", "--shard x", "--widths 9:9",
-                            "--threads 0"}) {
+    for (const char* bad :
+         {"--shard 0/3", "--shard 4/3", "--shard x", "--widths 9:9", "--threads 0"}) {
         const Run r = verify("--out " + dir + " " + bad);
         INFO(bad << "\n" << r.out);
         CHECK(r.status == 2);

@@ -18,17 +18,17 @@ void print_figure(std::ostream& os, const BenchFigure& f) {
 }
 
 BenchFigure time_case(const std::string& name, std::uint64_t results, int reps,
-                      const std::function<std::uint64_t(bool* passed)>& run) {
+                      const std::function<std::uint64_t(Rep&)>& run) {
     if (reps < 1) throw std::invalid_argument("at least one repetition");
     BenchFigure f;
     f.name = name;
     f.results = results;
     for (int i = 0; i < reps; ++i) {
-        bool passed = true;
-        const auto t0 = std::chrono::steady_clock::now();
-        const std::uint64_t print = run(&passed);
+        Rep rep;
+        const std::uint64_t print = run(rep);
         const double s =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - rep.start).count();
+        bool passed = rep.passed;
         f.rates.push_back(static_cast<double>(results) / s);
         if (i > 0 && print != f.fingerprint) passed = false;  // every repetition alike
         f.fingerprint = print;
@@ -39,7 +39,7 @@ BenchFigure time_case(const std::string& name, std::uint64_t results, int reps,
 
 BenchFigure bench_golden(const Widths& widths, const std::vector<AngleVector>& vectors, int reps) {
     const GoldenModel golden(widths);
-    return time_case("golden", vectors.size(), reps, [&](bool*) {
+    return time_case("golden", vectors.size(), reps, [&](Rep&) {
         Fingerprint fp;
         for (const AngleVector& v : vectors) fp.add(golden.dot(v));
         return fp.value();

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -102,8 +103,8 @@ ShardSpec parse_shard(const std::string& text) {
 
 UnitRange shard_units(const ShardSpec& shard, std::uint32_t units) {
     if (shard.count > units) {
-        throw std::invalid_argument("more shards (" + std::to_string(shard.count) + ") than units (" +
-                                    std::to_string(units) + ")");
+        throw std::invalid_argument("more shards (" + std::to_string(shard.count) +
+                                    ") than units (" + std::to_string(units) + ")");
     }
     const auto at = [&](std::uint64_t k) {
         return static_cast<std::uint32_t>(k * units / shard.count);
@@ -266,7 +267,8 @@ MergedSummary merge_shards(const std::string& dir, const Widths& w) {
             unsigned k = 0, n = 0;
             char tail = 0;
             const std::string name = entry.path().filename().string();
-            if (std::sscanf(name.c_str(), "shard-%u-of-%u.lo%c", &k, &n, &tail) == 3 && tail == 'g') {
+            if (std::sscanf(name.c_str(), "shard-%u-of-%u.lo%c", &k, &n, &tail) == 3 &&
+                tail == 'g') {
                 if (split != 0 && n != split) {
                     throw std::runtime_error(dir + " holds logs of two splits (" +
                                              std::to_string(split) + " and " + std::to_string(n) +
@@ -319,7 +321,8 @@ MergedSummary merge_shards(const std::string& dir, const Widths& w) {
             s.worst_vector = r->worst_vector;
         }
         if (r->mismatches && s.first_mismatches.size() < 10) {
-            s.first_mismatches.push_back("unit " + std::to_string(r->unit) + ": " + r->first_mismatch);
+            s.first_mismatches.push_back("unit " + std::to_string(r->unit) + ": " +
+                                         r->first_mismatch);
         }
         fp.add(static_cast<std::int32_t>(r->fingerprint));
         fp.add(static_cast<std::int32_t>(r->fingerprint >> 32));
@@ -330,7 +333,7 @@ MergedSummary merge_shards(const std::string& dir, const Widths& w) {
 
 std::string format_duration(double seconds) {
     if (!(seconds >= 0)) seconds = 0;
-    const auto t = static_cast<unsigned long long>(seconds + 0.5);
+    const auto t = static_cast<unsigned long long>(std::llround(seconds));
     char b[32];
     std::snprintf(b, sizeof b, "%llu:%02llu:%02llu", t / 3600, t / 60 % 60, t % 60);
     return b;
@@ -387,8 +390,7 @@ std::string summary_json(const MergedSummary& s, double wall_seconds, unsigned t
       << format_vector(s.worst_vector) << "\",\n  \"fingerprint\": \"" << hex64(s.fingerprint)
       << "\",\n  \"thread_seconds\": " << real(s.unit_seconds)
       << ",\n  \"wall_seconds\": " << real(wall_seconds) << ",\n  \"threads\": " << threads
-      << ",\n  \"sum3_pairs\": " << (s.sum3 ? s.sum3->pairs : 0)
-      << ",\n  \"sum3_mismatches\": "
+      << ",\n  \"sum3_pairs\": " << (s.sum3 ? s.sum3->pairs : 0) << ",\n  \"sum3_mismatches\": "
       << (s.sum3 ? s.sum3->sum3_mismatches + s.sum3->result_mismatches : 0)
       << ",\n  \"sum3_seconds\": " << real(s.sum3 ? s.sum3->seconds : 0.0)
       << ",\n  \"passed\": " << (s.passed() ? "true" : "false") << "\n}\n";

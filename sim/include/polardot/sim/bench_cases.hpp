@@ -27,12 +27,16 @@
 namespace polardot::sim {
 
 // The bare evaluation loop: pins driven, nothing checked.
+// With four_evals, the clock of the harness before it went to two
+// evaluations (see bare_loop).
 template <class Model, class Design>
 BenchFigure bench_bare(const std::string& name, const Widths& widths,
-                       const std::vector<AngleVector>& vectors, int reps) {
-    return time_case(name, vectors.size(), reps, [&](bool*) {
+                       const std::vector<AngleVector>& vectors, int reps,
+                       bool four_evals = false) {
+    return time_case(name, vectors.size(), reps, [&](Rep& rep) {
         BlockDut<Model, Design> dut(widths, false);
-        return bare_loop(dut, vectors, widths.cos_w);
+        rep.start_clock();
+        return bare_loop(dut, vectors, widths.cos_w, four_evals);
     });
 }
 
@@ -43,12 +47,13 @@ BenchFigure bench_sweep(const std::string& name, const Widths& widths,
                         const std::vector<AngleVector>& vectors, int reps) {
     const GoldenModel golden(widths);
     const ExactTable exact(widths);
-    return time_case(name, vectors.size(), reps, [&](bool* passed) {
+    return time_case(name, vectors.size(), reps, [&](Rep& rep) {
         BlockDut<Model, Design> dut(widths, false);
+        rep.start_clock();
         const SweepResult r = checked_sweep(
             dut, vectors.size(), [&](std::uint64_t i) { return vectors[i]; },
             [&](const AngleVector& v) { return golden.dot(v); }, &exact, widths.cos_w);
-        *passed = r.mismatches == 0 && r.results == vectors.size();
+        rep.passed = r.mismatches == 0 && r.results == vectors.size();
         return r.fingerprint;
     });
 }
@@ -62,16 +67,18 @@ BenchFigure bench_check(const std::string& name, const Widths& widths,
                         const std::vector<AngleVector>& vectors, int reps,
                         const std::string& trace_path = "") {
     const GoldenModel golden(widths);
-    return time_case(name, vectors.size(), reps, [&](bool* passed) {
+    return time_case(name, vectors.size(), reps, [&](Rep& rep) {
         typename Design::CycleModel cycle_model(golden);
         BlockDut<Model, Design, Trace> dut(widths, !trace_path.empty());
         if (!trace_path.empty()) dut.harness().open_trace(trace_path);
+        rep.start_clock();
         Fingerprint fp;
         StreamOptions so;
         so.on_result = [&fp](const AngleVector&, std::int32_t dot) { fp.add(dot); };
-        const StreamReport rep = run_stream(dut, &cycle_model, golden, from_list(vectors), so);
+        const StreamReport report =
+            run_stream(dut, &cycle_model, golden, from_list(vectors), so);
         dut.harness().close_trace();
-        *passed = rep.passed() && rep.results == vectors.size();
+        rep.passed = report.passed() && report.results == vectors.size();
         return fp.value();
     });
 }
@@ -84,35 +91,34 @@ BenchFigure bench_threads(const std::string& name, const Widths& widths,
                           bool check) {
     const GoldenModel golden(widths);
     const ExactTable exact(widths);
-    return time_case(name, vectors.size() * static_cast<std::uint64_t>(threads), reps,
-                     [&](bool* passed) {
-                         std::vector<std::uint64_t> prints(static_cast<std::size_t>(threads));
-                         std::vector<char> ok(static_cast<std::size_t>(threads), 1);
-                         std::vector<std::thread> pool;
-                         for (int k = 0; k < threads; ++k) {
-                             pool.emplace_back([&, k] {
-                                 BlockDut<Model, Design> dut(widths, false);
-                                 const auto i = static_cast<std::size_t>(k);
-                                 if (!check) {
-                                     prints[i] = bare_loop(dut, vectors, widths.cos_w);
-                                     return;
-                                 }
-                                 const SweepResult r = checked_sweep(
-                                     dut, vectors.size(),
-                                     [&](std::uint64_t j) { return vectors[j]; },
-                                     [&](const AngleVector& v) { return golden.dot(v); }, &exact,
-                                     widths.cos_w);
-                                 prints[i] = r.fingerprint;
-                                 ok[i] = r.mismatches == 0 ? 1 : 0;
-                             });
-                         }
-                         for (auto& t : pool) t.join();
-                         for (std::size_t i = 1; i < prints.size(); ++i) {
-                             if (prints[i] != prints[0]) ok[i] = 0;  // same vectors, same results
-                         }
-                         *passed = std::all_of(ok.begin(), ok.end(), [](char c) { return c != 0; });
-                         return prints[0];
-                     });
+    return time_case(
+        name, vectors.size() * static_cast<std::uint64_t>(threads), reps, [&](Rep& rep) {
+            std::vector<std::uint64_t> prints(static_cast<std::size_t>(threads));
+            std::vector<char> ok(static_cast<std::size_t>(threads), 1);
+            std::vector<std::thread> pool;
+            pool.reserve(static_cast<std::size_t>(threads));
+            for (int k = 0; k < threads; ++k) {
+                pool.emplace_back([&, k] {
+                    BlockDut<Model, Design> dut(widths, false);
+                    const auto i = static_cast<std::size_t>(k);
+                    if (!check) {
+                        prints[i] = bare_loop(dut, vectors, widths.cos_w);
+                        return;
+                    }
+                    const SweepResult r = checked_sweep(
+                        dut, vectors.size(), [&](std::uint64_t j) { return vectors[j]; },
+                        [&](const AngleVector& v) { return golden.dot(v); }, &exact, widths.cos_w);
+                    prints[i] = r.fingerprint;
+                    ok[i] = r.mismatches == 0 ? 1 : 0;
+                });
+            }
+            for (auto& t : pool) t.join();
+            for (std::size_t i = 1; i < prints.size(); ++i) {
+                if (prints[i] != prints[0]) ok[i] = 0;  // same vectors, same results
+            }
+            rep.passed = std::all_of(ok.begin(), ok.end(), [](char c) { return c != 0; });
+            return prints[0];
+        });
 }
 
 }  // namespace polardot::sim

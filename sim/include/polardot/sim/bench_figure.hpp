@@ -4,6 +4,7 @@
 #pragma once
 
 #include <algorithm>
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <ostream>
@@ -29,11 +30,11 @@ private:
 };
 
 struct BenchFigure {
-    std::string name;             // "bare/pipe", "check/seq", ...
-    std::uint64_t results = 0;    // per repetition (all threads together)
-    std::vector<double> rates;    // results per second, one per repetition
+    std::string name;           // "bare/pipe", "check/seq", ...
+    std::uint64_t results = 0;  // per repetition (all threads together)
+    std::vector<double> rates;  // results per second, one per repetition
     std::uint64_t fingerprint = 0;
-    bool passed = true;           // every result checked matched (checking cases)
+    bool passed = true;  // every result checked matched (checking cases)
 
     double median() const {
         std::vector<double> r = rates;
@@ -41,16 +42,29 @@ struct BenchFigure {
         const std::size_t n = r.size();
         return n == 0 ? 0.0 : (n % 2 ? r[n / 2] : 0.5 * (r[n / 2 - 1] + r[n / 2]));
     }
-    double lowest() const { return rates.empty() ? 0.0 : *std::min_element(rates.begin(), rates.end()); }
-    double highest() const { return rates.empty() ? 0.0 : *std::max_element(rates.begin(), rates.end()); }
+    double lowest() const {
+        return rates.empty() ? 0.0 : *std::min_element(rates.begin(), rates.end());
+    }
+    double highest() const {
+        return rates.empty() ? 0.0 : *std::max_element(rates.begin(), rates.end());
+    }
 };
 
 // One line a script can read: name, results, median, min, max, reps, pass.
 void print_figure(std::ostream& os, const BenchFigure& f);
 
-// Times `run` (which returns a fingerprint and sets *passed) `reps` times.
+// One repetition as the timed function sees it: it sets `passed`, and calls
+// start_clock() once its set-up (building the model, loading PROM1) is
+// done, so that only the loop is timed.
+struct Rep {
+    bool passed = true;
+    std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+    void start_clock() { start = std::chrono::steady_clock::now(); }
+};
+
+// Times `run` (which returns the fingerprint of its results) `reps` times.
 BenchFigure time_case(const std::string& name, std::uint64_t results, int reps,
-                      const std::function<std::uint64_t(bool* passed)>& run);
+                      const std::function<std::uint64_t(Rep&)>& run);
 
 // The golden model alone: dot() of every vector (the table is built once).
 BenchFigure bench_golden(const Widths& widths, const std::vector<AngleVector>& vectors, int reps);

@@ -16,16 +16,31 @@
 #include <vector>
 
 #include "polardot/golden.hpp"
-#include "polardot/sim/bench_figure.hpp"
 #include "polardot/reference.hpp"
+#include "polardot/sim/bench_figure.hpp"
 #include "polardot/sim/fig2_dut.hpp"
 
 namespace polardot::sim {
 
+// Puts a vector on the input pins, valid when `offer` (the loops below keep
+// the output always ready).
+template <class Top>
+void drive_input(Top& t, const AngleVector& v, bool offer) {
+    t.alpha_n_i = v.alpha_n;
+    t.beta_n_i = v.beta_n;
+    t.alpha_l_i = v.alpha_l;
+    t.beta_l_i = v.beta_l;
+    t.in_valid_i = offer ? 1 : 0;
+}
+
 // Runs the vectors through the block with no checking; returns the
-// fingerprint of the results in output order.
+// fingerprint of the results in output order.  With four_evals, each clock
+// costs the four evaluations the harness used to spend (a settle the edge
+// repeated, and one after the falling edge), for the bench to show what
+// the two-evaluation clock saves.
 template <class Dut>
-std::uint64_t bare_loop(Dut& dut, const std::vector<AngleVector>& vectors, int cos_w) {
+std::uint64_t bare_loop(Dut& dut, const std::vector<AngleVector>& vectors, int cos_w,
+                        bool four_evals = false) {
     auto& h = dut.harness();
     auto& t = h.top();
     const std::size_t n = vectors.size();
@@ -36,21 +51,16 @@ std::uint64_t bare_loop(Dut& dut, const std::vector<AngleVector>& vectors, int c
     t.out_ready_i = 1;
     while (done < n) {
         const bool offer = next < n;
-        if (offer) {
-            const AngleVector& v = vectors[next];
-            t.alpha_n_i = v.alpha_n;
-            t.beta_n_i = v.beta_n;
-            t.alpha_l_i = v.alpha_l;
-            t.beta_l_i = v.beta_l;
-        }
-        t.in_valid_i = offer ? 1 : 0;
+        drive_input(t, offer ? vectors[next] : AngleVector{}, offer);
         h.eval();
         if (offer && t.in_ready_o) ++next;
         if (t.out_valid_o) {
             fp.add(sign_extend(t.dot_o, cos_w + 2));
             ++done;
         }
+        if (four_evals) h.eval();
         h.tick_settled();
+        if (four_evals) h.eval();
     }
     return fp.value();
 }
@@ -60,7 +70,8 @@ template <class Expected, std::size_t Capacity = 16>
 class ResultRing {
 public:
     void push(const Expected& e) {
-        if (size_ == Capacity) throw std::logic_error("ResultRing: more results in flight than the block holds");
+        if (size_ == Capacity)
+            throw std::logic_error("ResultRing: more results in flight than the block holds");
         slots_[(head_ + size_) % Capacity] = e;
         ++size_;
     }
@@ -129,11 +140,7 @@ SweepResult checked_sweep(Dut& dut, std::uint64_t count, VectorAt vector_at, Exp
     t.out_ready_i = 1;
     while (r.vectors < count || !ring.empty()) {
         const bool offer = r.vectors < count;
-        t.alpha_n_i = v.alpha_n;
-        t.beta_n_i = v.beta_n;
-        t.alpha_l_i = v.alpha_l;
-        t.beta_l_i = v.beta_l;
-        t.in_valid_i = offer ? 1 : 0;
+        drive_input(t, v, offer);
         h.eval();
         bool progress = false;
         if (t.out_valid_o) {

@@ -116,10 +116,10 @@ private:
 // Every shard log of a directory merged.
 struct MergedSummary {
     Widths widths{};
-    unsigned shards = 0;            // N of the split
-    unsigned shards_complete = 0;   // shards with every unit
+    unsigned shards = 0;               // N of the split
+    unsigned shards_complete = 0;      // shards with every unit
     std::vector<unsigned> unfinished;  // K of each shard not complete (1-based)
-    std::uint32_t units = 0;        // of the whole space
+    std::uint32_t units = 0;           // of the whole space
     std::uint32_t units_done = 0;
     std::uint64_t vectors = 0;
     std::uint64_t mismatches = 0;
@@ -130,9 +130,7 @@ struct MergedSummary {
     std::vector<std::string> first_mismatches;  // up to 10
     std::optional<Sum3Record> sum3;
     bool complete() const { return units_done == units && sum3.has_value(); }
-    bool passed() const {
-        return complete() && mismatches == 0 && sum3->passed(widths);
-    }
+    bool passed() const { return complete() && mismatches == 0 && sum3->passed(widths); }
 };
 // Throws std::runtime_error when the directory mixes widths or splits.
 MergedSummary merge_shards(const std::string& dir, const Widths& w);
