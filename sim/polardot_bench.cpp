@@ -100,10 +100,10 @@ int main(int argc, char** argv) {
     if (wanted("bare")) {
         report(bench_bare<PipeModel_a12_c12, PipeDesign>("bare/pipe", kWidths, vectors, reps));
         report(bench_bare<Fig2Model_a12_c12, Fig2Design>("bare/seq", kWidths, vectors, reps));
-        report(bench_bare<PipeModel_a12_c12, PipeDesign>("bare4/pipe", kWidths, vectors, reps,
-                                                         true));
-        report(bench_bare<Fig2Model_a12_c12, Fig2Design>("bare4/seq", kWidths, vectors, reps,
-                                                         true));
+        report(
+            bench_bare<PipeModel_a12_c12, PipeDesign>("bare4/pipe", kWidths, vectors, reps, true));
+        report(
+            bench_bare<Fig2Model_a12_c12, Fig2Design>("bare4/seq", kWidths, vectors, reps, true));
     }
     if (wanted("sweep")) {
         report(bench_sweep<PipeModel_a12_c12, PipeDesign>("sweep/pipe", kWidths, vectors, reps));

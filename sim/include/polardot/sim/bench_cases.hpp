@@ -31,8 +31,7 @@ namespace polardot::sim {
 // evaluations (see bare_loop).
 template <class Model, class Design>
 BenchFigure bench_bare(const std::string& name, const Widths& widths,
-                       const std::vector<AngleVector>& vectors, int reps,
-                       bool four_evals = false) {
+                       const std::vector<AngleVector>& vectors, int reps, bool four_evals = false) {
     return time_case(name, vectors.size(), reps, [&](Rep& rep) {
         BlockDut<Model, Design> dut(widths, false);
         rep.start_clock();
@@ -75,8 +74,7 @@ BenchFigure bench_check(const std::string& name, const Widths& widths,
         Fingerprint fp;
         StreamOptions so;
         so.on_result = [&fp](const AngleVector&, std::int32_t dot) { fp.add(dot); };
-        const StreamReport report =
-            run_stream(dut, &cycle_model, golden, from_list(vectors), so);
+        const StreamReport report = run_stream(dut, &cycle_model, golden, from_list(vectors), so);
         dut.harness().close_trace();
         rep.passed = report.passed() && report.results == vectors.size();
         return fp.value();

@@ -56,8 +56,7 @@ private:
         std::uint64_t index;
     };
     using DotFunction = std::function<std::int32_t(const AngleVector&)>;
-    Scoreboard(const Widths& widths, DotFunction expected, std::string context,
-               bool measure_error);
+    Scoreboard(const Widths& widths, DotFunction expected, std::string context, bool measure_error);
 
     DotFunction expected_dot_;
     ExactTable exact_;  // the exact dot product from a table, not trigonometry per result
