@@ -109,7 +109,7 @@ UnitRecord run_unit(const VerifyOptions& o, const GoldenModel& golden, const Exa
         &exact, w.cos_w);
     UnitRecord rec;
     rec.unit = unit;
-    rec.vectors = r.vectors;
+    rec.vectors = vectors_per_unit(w);  // taken or not: the untaken count as mismatches
     rec.mismatches = r.mismatches;
     rec.worst_lsb = r.worst_lsb;
     rec.worst_vector = r.worst_vector;
@@ -144,6 +144,11 @@ int run_shard(const VerifyOptions& o) {
     const Widths& w = o.widths;
     std::filesystem::create_directories(o.out);
     const auto t_start = Clock::now();
+    if (const unsigned split = split_in(o.out); split != 0 && split != o.shard.count) {
+        throw std::runtime_error(o.out + " holds the logs of a split into " +
+                                 std::to_string(split) + " shards, not " +
+                                 std::to_string(o.shard.count) + "; keep one split per directory");
+    }
 
     if (o.sum3 && o.shard.index == 1) {
         const auto known = read_sum3(o.out, w);
@@ -159,7 +164,7 @@ int run_shard(const VerifyOptions& o) {
     }
 
     const UnitRange range = shard_units(o.shard, unit_count(w));
-    const std::vector<UnitRecord> known = load_shard_log(o.out, w, o.shard);
+    const std::vector<UnitRecord> known = load_shard_log(o.out, w, o.shard, true);
     std::set<std::uint32_t> on_record;
     std::uint64_t mismatches = 0;
     for (const auto& r : known) {
@@ -215,8 +220,19 @@ int run_shard(const VerifyOptions& o) {
     auto last_print = t0;
     std::uint64_t done_now = 0;
     std::uint64_t vectors_now = 0;
-    std::vector<std::string> first_bad;
     std::size_t written = 0;
+    // The workers stop and are joined whatever ends the loop below.
+    struct JoinPool {
+        std::vector<std::thread>& pool;
+        std::atomic<std::size_t>& next;
+        std::size_t end;
+        ~JoinPool() {
+            next = end;
+            for (auto& t : pool) {
+                if (t.joinable()) t.join();
+            }
+        }
+    } join_pool{pool, next, todo.size()};
     while (written < todo.size()) {
         std::unique_lock<std::mutex> lock(mu);
         cv.wait_for(lock, std::chrono::milliseconds(200),
@@ -252,8 +268,11 @@ int run_shard(const VerifyOptions& o) {
     const double wall = std::chrono::duration<double>(Clock::now() - t_start).count();
     const MergedSummary s = merge_shards(o.out, w);
     {
+        // A wall time only for a whole space done in this one run; a resumed
+        // or split run has the thread time alone.
+        const bool whole_run = known.empty() && s.shards == 1;
         OutputFile json(o.out + "/summary.json");
-        json.stream() << summary_json(s, s.shards == 1 ? wall : 0.0, threads);
+        json.stream() << summary_json(s, whole_run ? wall : 0.0, threads);
         json.commit();
     }
     std::fprintf(stderr, "verify %s: %llu units this run in %s on %u threads\n",
@@ -318,7 +337,7 @@ int main(int argc, char** argv) {
             for (unsigned k = 1; k <= list_unfinished; ++k) {
                 const ShardSpec s{k, list_unfinished};
                 const UnitRange range = shard_units(s, unit_count(o.widths));
-                if (load_shard_log(o.out, o.widths, s).size() != range.last - range.first) {
+                if (shard_units_done(o.out, o.widths, s) != range.last - range.first) {
                     left.push_back(k);
                 }
             }

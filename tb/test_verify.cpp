@@ -224,8 +224,18 @@ TEST_CASE("a wrong expectation is caught and names its unit and vector") {
     CHECK(r.status == 1);
     CHECK(r.out.find("MISMATCH in unit 17 (alpha_n = 17): 17,") != std::string::npos);
     CHECK(r.out.find("mismatches         1") != std::string::npos);
-    // Without the SUM3 test on record the run is not a proof.
     CHECK(verify("--out " + dir + " --merge").status == 1);
+}
+
+TEST_CASE("a clean sweep without the SUM3 test on record is not a proof") {
+    const std::string dir = fresh_dir("nosum3");
+    const Run r = verify("--out " + dir + " --no-sum3");
+    INFO(r.out);
+    CHECK(r.status == 0);  // the shard itself is complete and clean
+    CHECK(r.out.find("SUM3 test          not run yet") != std::string::npos);
+    const Run m = verify("--out " + dir + " --merge");
+    CHECK(m.status == 3);
+    CHECK(m.out.find("INCOMPLETE") != std::string::npos);
 }
 
 TEST_CASE("logs of another split or other widths are refused") {
@@ -233,7 +243,14 @@ TEST_CASE("logs of another split or other widths are refused") {
     REQUIRE(verify("--out " + dir + " --shard 1/4 --max-units 1 --no-sum3").status == 3);
     const Run mixed = verify("--out " + dir + " --shard 1/3 --max-units 1 --no-sum3");
     CHECK(mixed.status == 2);
-    CHECK(mixed.out.find("two splits") != std::string::npos);
+    CHECK(mixed.out.find("split into 4 shards, not 3") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir + "/shard-1-of-3.log"));  // refused before any work
+    {
+        std::ofstream stray(dir + "/shard-2-of-3.log");  // as if written by hand
+    }
+    const Run merged = verify("--out " + dir + " --merge");
+    CHECK(merged.status == 2);
+    CHECK(merged.out.find("two splits") != std::string::npos);
 
     const std::string other = fresh_dir("widths");
     {
@@ -283,11 +300,13 @@ TEST_CASE("every bench loop gives the golden model's result stream") {
         names.insert(name);
         CHECK((*it)[3].str() == "PASS");
         if (name == "golden") golden = (*it)[4].str();
-        // The thread figures fold N identical streams into one print.
-        if (name.rfind("threads", 0) != 0) prints.insert((*it)[4].str());
+        // A thread figure's print is one thread's stream, and it passes only
+        // if every thread's stream equals it.
+        prints.insert((*it)[4].str());
     }
-    for (const char* want : {"golden", "bare/pipe", "bare/seq", "sweep/pipe", "check/pipe",
-                             "check/seq", "vcd/pipe", "fst/seq", "threads2/sweep/pipe"}) {
+    for (const char* want :
+         {"golden", "bare/pipe", "bare/seq", "bare4/pipe", "sweep/pipe", "check/pipe", "check/seq",
+          "vcd/pipe", "fst/seq", "threads1/bare/pipe", "threads2/sweep/pipe"}) {
         INFO(want);
         CHECK(names.count(want) == 1);
     }

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -188,7 +189,7 @@ std::string shard_header(const Widths& w, const ShardSpec& shard) {
 }
 
 std::vector<UnitRecord> load_shard_log(const std::string& dir, const Widths& w,
-                                       const ShardSpec& shard) {
+                                       const ShardSpec& shard, bool repair) {
     const std::string path = shard_log_path(dir, shard);
     std::ifstream in(path, std::ios::binary);
     if (!in) return {};
@@ -208,7 +209,7 @@ std::vector<UnitRecord> load_shard_log(const std::string& dir, const Widths& w,
         at = nl + 1;
     }
     if (lines.empty()) {
-        std::filesystem::remove(path);  // not even a whole header
+        if (repair) std::filesystem::remove(path);  // not even a whole header
         return {};
     }
     if (lines[0] != shard_header(w, shard)) {
@@ -230,7 +231,7 @@ std::vector<UnitRecord> load_shard_log(const std::string& dir, const Widths& w,
         }
         records.push_back(r);
     }
-    if (cut) {
+    if (cut && repair) {
         // Rewrite the log without the piece of line a kill left behind.
         OutputFile out(path);
         for (const auto& l : lines) out.stream() << l << '\n';
@@ -255,12 +256,14 @@ void ShardLog::append(const UnitRecord& r) {
     write_all(fd_, format_record(r) + "\n", path_);
 }
 
-MergedSummary merge_shards(const std::string& dir, const Widths& w) {
+std::size_t shard_units_done(const std::string& dir, const Widths& w, const ShardSpec& shard) {
+    std::set<std::uint32_t> units;
+    for (const UnitRecord& r : load_shard_log(dir, w, shard)) units.insert(r.unit);
+    return units.size();
+}
+
+unsigned split_in(const std::string& dir) {
     namespace fs = std::filesystem;
-    MergedSummary s;
-    s.widths = w;
-    s.units = unit_count(w);
-    s.sum3 = read_sum3(dir, w);
     unsigned split = 0;
     if (fs::is_directory(dir)) {
         for (const auto& entry : fs::directory_iterator(dir)) {
@@ -268,7 +271,7 @@ MergedSummary merge_shards(const std::string& dir, const Widths& w) {
             char tail = 0;
             const std::string name = entry.path().filename().string();
             if (std::sscanf(name.c_str(), "shard-%u-of-%u.lo%c", &k, &n, &tail) == 3 &&
-                tail == 'g') {
+                name == shard_log_path("", {k, n}).substr(1)) {  // exactly, no temporaries
                 if (split != 0 && n != split) {
                     throw std::runtime_error(dir + " holds logs of two splits (" +
                                              std::to_string(split) + " and " + std::to_string(n) +
@@ -278,6 +281,15 @@ MergedSummary merge_shards(const std::string& dir, const Widths& w) {
             }
         }
     }
+    return split;
+}
+
+MergedSummary merge_shards(const std::string& dir, const Widths& w) {
+    MergedSummary s;
+    s.widths = w;
+    s.units = unit_count(w);
+    s.sum3 = read_sum3(dir, w);
+    const unsigned split = split_in(dir);
     s.shards = split;
     if (split == 0) return s;
     std::vector<const UnitRecord*> by_unit(s.units, nullptr);

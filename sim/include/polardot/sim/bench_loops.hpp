@@ -183,6 +183,15 @@ SweepResult checked_sweep(Dut& dut, std::uint64_t count, VectorAt vector_at, Exp
             break;
         }
     }
+    // Vectors the block never took count as mismatches too.
+    for (std::uint64_t i = r.vectors; i < count; ++i) {
+        if (r.mismatches == 0) {
+            note_bad(vector_at(i), 0, expect(vector_at(i)));
+        } else {
+            r.mismatches += count - i;
+            break;
+        }
+    }
     r.fingerprint = fp.value();
     return r;
 }

@@ -57,9 +57,9 @@ inline AngleVector exhaustive_vector(const Widths& w, std::uint32_t unit, std::u
 // What one unit gave.
 struct UnitRecord {
     std::uint32_t unit = 0;
-    std::uint64_t vectors = 0;
-    std::uint64_t mismatches = 0;
-    double worst_lsb = 0.0;  // against the exact dot product of the codes
+    std::uint64_t vectors = 0;     // of the unit
+    std::uint64_t mismatches = 0;  // results wrong, spurious or never given
+    double worst_lsb = 0.0;        // against the exact dot product of the codes
     AngleVector worst_vector{};
     std::uint64_t fingerprint = 0;  // of the unit's results in order
     double seconds = 0.0;
@@ -91,12 +91,21 @@ void write_sum3(const std::string& dir, const Widths& w, const Sum3Record& r);
 std::string shard_log_path(const std::string& dir, const ShardSpec& shard);
 std::string shard_header(const Widths& w, const ShardSpec& shard);
 
-// Reads the log of a shard (empty when there is none).  A last line cut
-// short is dropped and the file rewritten without it.  Throws
-// std::runtime_error if the log belongs to other widths or another split,
-// or holds a unit outside the shard.
+// Reads the log of a shard (empty when there is none, or when it has no
+// whole header line yet).  A last line cut short (a kill, or a record
+// another process is still writing) is left out; with `repair`, which only
+// the shard's own process may ask for before it appends, the file is
+// rewritten without it.  Throws std::runtime_error if the log belongs to
+// other widths or another split, or holds a unit outside the shard.
 std::vector<UnitRecord> load_shard_log(const std::string& dir, const Widths& w,
-                                       const ShardSpec& shard);
+                                       const ShardSpec& shard, bool repair = false);
+
+// The distinct units of the shard on record in its log.
+std::size_t shard_units_done(const std::string& dir, const Widths& w, const ShardSpec& shard);
+
+// The split (N) of the shard logs in a directory, 0 when there are none.
+// Throws std::runtime_error if the directory holds logs of two splits.
+unsigned split_in(const std::string& dir);
 
 // Appends records to a shard log, each made durable (fsync) before the
 // next; creates the log with its header.
