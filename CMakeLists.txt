@@ -29,12 +29,16 @@ if(POLARDOT_SANITIZE OR POLARDOT_FUZZ)
   endif()
   add_compile_options(${POLARDOT_SAN_FLAGS})
   add_link_options(-fsanitize=address,undefined)
-  # Waiver: GTKWave's FST writer, which Verilator compiles into
+  # Waivers: GTKWave's FST writer, which Verilator compiles into
   # verilated_fst_c.cpp, stores words at unaligned addresses
   # (fstapi.c:858) and shifts negative values (fstapi.c:1663), both as
-  # designed for x86.  UBSan is off for that third-party file alone;
-  # AddressSanitizer stays on.
+  # designed for x86; and Verilator's trace buffer, compiled into
+  # verilated_vcd_c.cpp (and the FST file), stores a 64-bit signal's old
+  # value at a 4-byte-aligned slot (verilated_trace_imp.h:875,
+  # fullQData), which the pipelined block's VCD reaches.  UBSan is off for
+  # those two third-party files alone; AddressSanitizer stays on.
   set_source_files_properties(${VERILATOR_ROOT}/include/verilated_fst_c.cpp
+                              ${VERILATOR_ROOT}/include/verilated_vcd_c.cpp
                               PROPERTIES COMPILE_OPTIONS -fno-sanitize=undefined)
 endif()
 

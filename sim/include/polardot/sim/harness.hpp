@@ -93,20 +93,25 @@ public:
     // Settle combinational logic after the inputs changed (clock unchanged).
     void eval() {
         model_->eval();
+        settled_ = true;
     }
 
     // One clock period of 10 ns: the inputs set since the last tick settle
     // with clk low at +1 ns, rising edge at +5 ns, falling edge at +10 ns.
     // After tick() the outputs are those after the rising edge.
     void tick() {
-        model_->eval();
+        eval();
         tick_settled();
     }
 
     // tick() for a caller that has called eval() since it last set an
     // input (to read in_ready or out_valid before the edge): the same
-    // clock and the same trace, one evaluation fewer.
+    // clock and the same trace, one evaluation fewer.  Without that eval()
+    // (two ticks in a row) it evaluates first, so that the model sees the
+    // clock low before the rising edge.
     void tick_settled() {
+        if (!settled_) model_->eval();
+        settled_ = false;
         context_->timeInc(1);
         dump();
         context_->timeInc(4);
@@ -148,6 +153,7 @@ private:
     TraceWindow window_{};
 #endif
     bool tracing_allowed_;
+    bool settled_ = false;  // eval() since the last edge
     std::uint64_t clocks_ = 0;
 };
 
