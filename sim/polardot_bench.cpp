@@ -37,7 +37,8 @@ int main(int argc, char** argv) {
     app.add_option("--vectors", count, "random vectors per run")->check(CLI::Range(1, 100000000));
     app.add_option("--trace-vectors", trace_count, "vectors per run with a waveform")
         ->check(CLI::Range(1, 10000000));
-    app.add_option("--reps", reps, "repetitions of each figure (the median is reported)")
+    app.add_option("--reps", reps,
+                   "rounds: each figure runs once per round (the median is reported)")
         ->check(CLI::Range(1, 100));
     app.add_option("--threads", max_threads, "largest thread count of the threads figures")
         ->check(CLI::Range(1, 256));
@@ -86,53 +87,64 @@ int main(int argc, char** argv) {
     const std::vector<AngleVector> traced(
         vectors.begin(),
         vectors.begin() + static_cast<std::ptrdiff_t>(std::min(trace_count, count)));
-    bool all_passed = true;
-    auto report = [&](const BenchFigure& f) {
-        print_figure(std::cout, f);
-        all_passed = all_passed && f.passed;
-    };
+    // Rounds: every figure once per round, `reps` rounds, so that a burst of
+    // load on the machine lands on all figures alike instead of on the few
+    // that happened to be running (the ratios are what the page reports).
+    std::vector<BenchFigure> figures;
+    auto report = [&](const BenchFigure& f) { merge_repetition(figures, f); };
+    const int rounds = reps;
+    reps = 1;
     std::printf("bench vectors %llu trace-vectors %llu reps %d seed %llu\n",
                 static_cast<unsigned long long>(count),
-                static_cast<unsigned long long>(traced.size()), reps,
+                static_cast<unsigned long long>(traced.size()), rounds,
                 static_cast<unsigned long long>(seed));
     std::fflush(stdout);
-    if (wanted("golden")) report(bench_golden(kWidths, vectors, reps));
-    if (wanted("bare")) {
-        report(bench_bare<PipeModel_a12_c12, PipeDesign>("bare/pipe", kWidths, vectors, reps));
-        report(bench_bare<Fig2Model_a12_c12, Fig2Design>("bare/seq", kWidths, vectors, reps));
-        report(
-            bench_bare<PipeModel_a12_c12, PipeDesign>("bare4/pipe", kWidths, vectors, reps, true));
-        report(
-            bench_bare<Fig2Model_a12_c12, Fig2Design>("bare4/seq", kWidths, vectors, reps, true));
-    }
-    if (wanted("sweep")) {
-        report(bench_sweep<PipeModel_a12_c12, PipeDesign>("sweep/pipe", kWidths, vectors, reps));
-        report(bench_sweep<Fig2Model_a12_c12, Fig2Design>("sweep/seq", kWidths, vectors, reps));
-    }
-    if (wanted("check")) {
-        report(bench_check<PipeModel_a12_c12, PipeDesign>("check/pipe", kWidths, vectors, reps));
-        report(bench_check<Fig2Model_a12_c12, Fig2Design>("check/seq", kWidths, vectors, reps));
-    }
-    if (wanted("vcd")) {
-        report(bench_check<PipeModel_a12_c12, PipeDesign, VcdTrace>(
-            "vcd/pipe", kWidths, traced, reps, trace_dir + "/bench-pipe.vcd"));
-        report(bench_check<Fig2Model_a12_c12, Fig2Design, VcdTrace>(
-            "vcd/seq", kWidths, traced, reps, trace_dir + "/bench-seq.vcd"));
-    }
-    if (wanted("fst")) {
-        report(bench_check<PipeModel_a12_c12_fst, PipeDesign, FstTrace>(
-            "fst/pipe", kWidths, traced, reps, trace_dir + "/bench-pipe.fst"));
-        report(bench_check<Fig2Model_a12_c12_fst, Fig2Design, FstTrace>(
-            "fst/seq", kWidths, traced, reps, trace_dir + "/bench-seq.fst"));
-    }
-    if (wanted("threads")) {
-        for (int n = 1; n <= max_threads; n *= 2) {
-            const std::string t = std::to_string(n);
-            report(bench_threads<PipeModel_a12_c12, PipeDesign>("threads" + t + "/bare/pipe",
-                                                                kWidths, vectors, reps, n, false));
-            report(bench_threads<PipeModel_a12_c12, PipeDesign>("threads" + t + "/sweep/pipe",
-                                                                kWidths, vectors, reps, n, true));
+    for (int round = 0; round < rounds; ++round) {
+        if (wanted("golden")) report(bench_golden(kWidths, vectors, reps));
+        if (wanted("bare")) {
+            report(bench_bare<PipeModel_a12_c12, PipeDesign>("bare/pipe", kWidths, vectors, reps));
+            report(bench_bare<Fig2Model_a12_c12, Fig2Design>("bare/seq", kWidths, vectors, reps));
+            report(bench_bare<PipeModel_a12_c12, PipeDesign>("bare4/pipe", kWidths, vectors, reps,
+                                                             true));
+            report(bench_bare<Fig2Model_a12_c12, Fig2Design>("bare4/seq", kWidths, vectors, reps,
+                                                             true));
         }
+        if (wanted("sweep")) {
+            report(
+                bench_sweep<PipeModel_a12_c12, PipeDesign>("sweep/pipe", kWidths, vectors, reps));
+            report(bench_sweep<Fig2Model_a12_c12, Fig2Design>("sweep/seq", kWidths, vectors, reps));
+        }
+        if (wanted("check")) {
+            report(
+                bench_check<PipeModel_a12_c12, PipeDesign>("check/pipe", kWidths, vectors, reps));
+            report(bench_check<Fig2Model_a12_c12, Fig2Design>("check/seq", kWidths, vectors, reps));
+        }
+        if (wanted("vcd")) {
+            report(bench_check<PipeModel_a12_c12, PipeDesign, VcdTrace>(
+                "vcd/pipe", kWidths, traced, reps, trace_dir + "/bench-pipe.vcd"));
+            report(bench_check<Fig2Model_a12_c12, Fig2Design, VcdTrace>(
+                "vcd/seq", kWidths, traced, reps, trace_dir + "/bench-seq.vcd"));
+        }
+        if (wanted("fst")) {
+            report(bench_check<PipeModel_a12_c12_fst, PipeDesign, FstTrace>(
+                "fst/pipe", kWidths, traced, reps, trace_dir + "/bench-pipe.fst"));
+            report(bench_check<Fig2Model_a12_c12_fst, Fig2Design, FstTrace>(
+                "fst/seq", kWidths, traced, reps, trace_dir + "/bench-seq.fst"));
+        }
+        if (wanted("threads")) {
+            for (int n = 1; n <= max_threads; n *= 2) {
+                const std::string t = std::to_string(n);
+                report(bench_threads<PipeModel_a12_c12, PipeDesign>(
+                    "threads" + t + "/bare/pipe", kWidths, vectors, reps, n, false));
+                report(bench_threads<PipeModel_a12_c12, PipeDesign>(
+                    "threads" + t + "/sweep/pipe", kWidths, vectors, reps, n, true));
+            }
+        }
+    }
+    bool all_passed = true;
+    for (const BenchFigure& f : figures) {
+        print_figure(std::cout, f);
+        all_passed = all_passed && f.passed;
     }
     return all_passed ? 0 : 1;
 }

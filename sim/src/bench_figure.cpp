@@ -17,6 +17,17 @@ void print_figure(std::ostream& os, const BenchFigure& f) {
     os << line << std::flush;
 }
 
+void merge_repetition(std::vector<BenchFigure>& all, const BenchFigure& f) {
+    for (BenchFigure& g : all) {
+        if (g.name == f.name) {
+            g.rates.insert(g.rates.end(), f.rates.begin(), f.rates.end());
+            g.passed = g.passed && f.passed && g.fingerprint == f.fingerprint;
+            return;
+        }
+    }
+    all.push_back(f);
+}
+
 BenchFigure time_case(const std::string& name, std::uint64_t results, int reps,
                       const std::function<std::uint64_t(Rep&)>& run) {
     if (reps < 1) throw std::invalid_argument("at least one repetition");

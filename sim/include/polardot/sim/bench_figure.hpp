@@ -50,6 +50,10 @@ struct BenchFigure {
     }
 };
 
+// Adds the repetitions of `f` to the figure of the same name in `all` (or
+// appends it): rates add up, a failure or a different fingerprint fails it.
+void merge_repetition(std::vector<BenchFigure>& all, const BenchFigure& f);
+
 // One line a script can read: name, results, median, min, max, reps, pass.
 void print_figure(std::ostream& os, const BenchFigure& f);
 
