@@ -119,6 +119,15 @@ add_library(polardot_vmodels STATIC)
 set(POLARDOT_WIDTH_SETS "12:12" "8:8" "10:14")
 # polardot_verilate(TARGET TOP TAG ANGLE_W COS_W TRACE_OPTION [SYSTEMC]): one
 # Verilated build of the block TOP as class V<TAG>.
+# Waiver (sanitized builds): Verilator's trace code keeps a 64-bit signal's
+# old value in a 4-byte-aligned slot and reads it as a QData (the inline
+# chgQData of verilated_trace.h:450, compiled into each model's trace
+# files).  UBSan's alignment check alone is off for the generated model
+# sources; every other UBSan check and AddressSanitizer stay on.
+set(POLARDOT_VERILATED_SAN_WAIVER "")
+if(POLARDOT_SANITIZE)
+  set(POLARDOT_VERILATED_SAN_WAIVER -fno-sanitize=alignment)
+endif()
 function(polardot_verilate target top tag angle_w cos_w trace_option)
   if(NOT POLARDOT_TRACE)
     set(trace_option "")
@@ -127,6 +136,7 @@ function(polardot_verilate target top tag angle_w cos_w trace_option)
     SOURCES ${POLARDOT_RTL_COMMON} ${POLARDOT_RTL_DIR}/${top}.v
     TOP_MODULE ${top}
     PREFIX V${tag}
+    OPT_FAST ${POLARDOT_VERILATED_SAN_WAIVER} OPT_SLOW ${POLARDOT_VERILATED_SAN_WAIVER}
     ${trace_option} ${ARGN}
     VERILATOR_ARGS -O3 --x-assign fast --timescale 1ns/1ns
                    -GANGLE_W=${angle_w} -GCOS_W=${cos_w}
