@@ -283,11 +283,6 @@ int run_shard(const VerifyOptions& o) {
     return on_record.size() + done_now == total ? 0 : 3;
 }
 
-template <class Model>
-int run(const VerifyOptions& o) {
-    return run_shard<Model>(o);
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -353,9 +348,9 @@ int main(int argc, char** argv) {
             json.commit();
             return s.passed() ? 0 : (s.mismatches || (s.sum3 && !s.sum3->passed(o.widths))) ? 1 : 3;
         }
-        if (o.widths == Widths{8, 8}) return run<PipeModel_a8_c8>(o);
-        if (o.widths == Widths{10, 14}) return run<PipeModel_a10_c14>(o);
-        return run<PipeModel_a12_c12>(o);
+        if (o.widths == Widths{8, 8}) return run_shard<PipeModel_a8_c8>(o);
+        if (o.widths == Widths{10, 14}) return run_shard<PipeModel_a10_c14>(o);
+        return run_shard<PipeModel_a12_c12>(o);
     } catch (const std::exception& e) {
         std::cerr << "polardot-verify: " << e.what() << '\n';
         return 2;

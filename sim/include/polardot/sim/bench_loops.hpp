@@ -184,13 +184,10 @@ SweepResult checked_sweep(Dut& dut, std::uint64_t count, VectorAt vector_at, Exp
         }
     }
     // Vectors the block never took count as mismatches too.
-    for (std::uint64_t i = r.vectors; i < count; ++i) {
-        if (r.mismatches == 0) {
-            note_bad(vector_at(i), 0, expect(vector_at(i)));
-        } else {
-            r.mismatches += count - i;
-            break;
-        }
+    if (r.vectors < count) {
+        const AngleVector untaken = vector_at(r.vectors);
+        note_bad(untaken, 0, expect(untaken));
+        r.mismatches += count - r.vectors - 1;
     }
     r.fingerprint = fp.value();
     return r;
