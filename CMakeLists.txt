@@ -45,6 +45,7 @@ endif()
 set(POLARDOT_RTL_DIR ${CMAKE_SOURCE_DIR}/rtl)
 set(POLARDOT_PROM_DIR ${CMAKE_SOURCE_DIR}/rtl/prom)
 set(POLARDOT_RTL_COMMON
+    ${POLARDOT_RTL_DIR}/polardot_check.v
     ${POLARDOT_RTL_DIR}/polardot_rom.v
     ${POLARDOT_RTL_DIR}/polardot_cos.v
     ${POLARDOT_RTL_DIR}/polardot_pipereg.v
@@ -80,11 +81,34 @@ add_library(polardot_golden STATIC
 target_include_directories(polardot_golden PUBLIC golden/include)
 target_link_libraries(polardot_golden PUBLIC Threads::Threads PRIVATE polardot_warnings)
 
+# What every tool's command line shares (--version, unknown options,
+# --prom-dir) and the run-time lookup of PROM1's table
+# (golden/include/polardot/prom_locate.hpp).  The version is compiled into
+# tool_cli.cpp alone, from project(VERSION) above.
+add_library(polardot_tool STATIC golden/src/tool_cli.cpp golden/src/prom_locate.cpp)
+target_link_libraries(polardot_tool PUBLIC polardot_golden CLI11::CLI11 PRIVATE polardot_warnings)
+set_source_files_properties(golden/src/tool_cli.cpp PROPERTIES
+                            COMPILE_DEFINITIONS POLARDOT_VERSION="${PROJECT_VERSION}")
+# The tables sit next to the executables (build/prom/), copied at build time
+# and again whenever rtl/prom/*.hex changes, so a moved build still finds them.
+file(GLOB POLARDOT_PROM_TABLES CONFIGURE_DEPENDS ${POLARDOT_PROM_DIR}/*.hex)
+set(POLARDOT_PROM_COPIES "")
+foreach(table IN LISTS POLARDOT_PROM_TABLES)
+  get_filename_component(name ${table} NAME)
+  add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/prom/${name}
+    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${table} ${CMAKE_BINARY_DIR}/prom/${name}
+    DEPENDS ${table} COMMENT "Copying ${name} to prom/")
+  list(APPEND POLARDOT_PROM_COPIES ${CMAKE_BINARY_DIR}/prom/${name})
+endforeach()
+add_custom_target(polardot_prom_tables ALL DEPENDS ${POLARDOT_PROM_COPIES})
+add_dependencies(polardot_tool polardot_prom_tables)
+install(FILES ${POLARDOT_PROM_TABLES} DESTINATION share/polardot/prom)
+
 add_executable(polardot-prom golden/tools/polardot_prom.cpp)
-target_link_libraries(polardot-prom PRIVATE polardot_golden CLI11::CLI11 polardot_warnings)
+target_link_libraries(polardot-prom PRIVATE polardot_tool CLI11::CLI11 polardot_warnings)
 
 add_executable(polardot-accuracy golden/tools/polardot_accuracy.cpp)
-target_link_libraries(polardot-accuracy PRIVATE polardot_golden CLI11::CLI11 polardot_warnings)
+target_link_libraries(polardot-accuracy PRIVATE polardot_tool CLI11::CLI11 polardot_warnings)
 
 # ---------------------------------------------------------------- sim library and tools
 add_library(polardot_sim STATIC
@@ -97,7 +121,7 @@ add_library(polardot_sim STATIC
     sim/src/bench_figure.cpp
     sim/src/exhaustive.cpp)
 target_include_directories(polardot_sim PUBLIC sim/include)
-target_link_libraries(polardot_sim PUBLIC polardot_golden CLI11::CLI11 PRIVATE polardot_warnings)
+target_link_libraries(polardot_sim PUBLIC polardot_tool polardot_golden CLI11::CLI11 PRIVATE polardot_warnings)
 
 # ---------------------------------------------------------------- fuzzing
 # A build of its own (scripts/fuzz.sh): clang, libFuzzer, ASan and UBSan,
@@ -276,6 +300,9 @@ target_link_libraries(polardot_render PUBLIC polardot_sim polardot_vmodels PNG::
                       PRIVATE polardot_warnings)
 add_executable(polardot-render render/polardot_render.cpp)
 target_link_libraries(polardot-render PRIVATE polardot_render CLI11::CLI11 polardot_warnings)
+# cmake --install: bin/ and share/polardot/prom/, where the tools look (bin/../share/...).
+install(TARGETS polardot-sim polardot-sim-sc polardot-prom polardot-accuracy polardot-render
+                polardot-bench polardot-verify RUNTIME DESTINATION bin)
 
 # ---------------------------------------------------------------- tests
 include(CTest)
@@ -309,13 +336,22 @@ if(BUILD_TESTING)
   catch_discover_tests(test_render TEST_PREFIX "render: ")
 
   add_executable(test_cli tb/test_cli.cpp)
-  target_link_libraries(test_cli PRIVATE polardot_sim polardot_catch_main polardot_warnings)
+  target_link_libraries(test_cli PRIVATE polardot_sim polardot_vmodels polardot_catch_main
+                        polardot_warnings)
   target_compile_definitions(test_cli PRIVATE
       POLARDOT_SIM_EXE="$<TARGET_FILE:polardot-sim>"
       POLARDOT_PROM_EXE="$<TARGET_FILE:polardot-prom>"
       POLARDOT_SIM_SC_EXE="$<TARGET_FILE:polardot-sim-sc>"
+      POLARDOT_ACCURACY_EXE="$<TARGET_FILE:polardot-accuracy>"
+      POLARDOT_RENDER_EXE="$<TARGET_FILE:polardot-render>"
+      POLARDOT_BENCH_EXE="$<TARGET_FILE:polardot-bench>"
+      POLARDOT_VERIFY_EXE="$<TARGET_FILE:polardot-verify>"
+      POLARDOT_BUILD_DIR="${CMAKE_BINARY_DIR}"
+      POLARDOT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+      POLARDOT_PROJECT_VERSION="${PROJECT_VERSION}"
       POLARDOT_PROM_DIR="${POLARDOT_PROM_DIR}")
-  add_dependencies(test_cli polardot-sim polardot-sim-sc polardot-prom)
+  add_dependencies(test_cli polardot-sim polardot-sim-sc polardot-prom polardot-accuracy
+                   polardot-render polardot-bench polardot-verify)
   catch_discover_tests(test_cli TEST_PREFIX "cli: ")
 
   add_test(NAME sim.pipe_10e6_random_one_clock_per_result
@@ -365,6 +401,19 @@ if(BUILD_TESTING)
   add_dependencies(test_hostile polardot-sim polardot-sim-sc polardot-prom)
   catch_discover_tests(test_hostile TEST_PREFIX "hostile: ")
 
+  # The output layer, and every program and output flag on links, devices,
+  # FIFOs, full disks and closed pipes (docs/reliability.md).
+  add_executable(test_outputs tb/test_outputs.cpp)
+  # polardot_vmodels brings Verilator's runtime, whose FST reader the test uses.
+  target_link_libraries(test_outputs PRIVATE polardot_sim polardot_vmodels polardot_catch_main
+                        polardot_warnings)
+  target_compile_definitions(test_outputs PRIVATE
+      POLARDOT_BUILD_DIR="$<TARGET_FILE_DIR:polardot-sim>"
+      POLARDOT_RELIABILITY_DOC="${CMAKE_SOURCE_DIR}/docs/reliability.md")
+  add_dependencies(test_outputs polardot-sim polardot-sim-sc polardot-prom polardot-render
+                   polardot-accuracy polardot-bench polardot-verify)
+  catch_discover_tests(test_outputs TEST_PREFIX "outputs: " PROPERTIES TIMEOUT 900)
+
   add_executable(test_waveform tb/test_waveform.cpp)
   target_link_libraries(test_waveform PRIVATE polardot_sim polardot_catch_main polardot_warnings)
   target_compile_definitions(test_waveform PRIVATE
@@ -384,6 +433,20 @@ if(BUILD_TESTING)
       POLARDOT_RTL_DIR="${POLARDOT_RTL_DIR}"
       POLARDOT_ICARUS_TB="${CMAKE_SOURCE_DIR}/tb/icarus/tb_polardot.v")
   catch_discover_tests(test_icarus TEST_PREFIX "icarus: " PROPERTIES TIMEOUT 600)
+
+  # The blocks' contract at elaboration (rtl/polardot_check.v) in Verilator,
+  # Icarus and Yosys: every rejected parameter value, an empty or missing
+  # table, the supported extremes.
+  find_program(POLARDOT_VERILATOR_EXE verilator REQUIRED)
+  find_program(POLARDOT_YOSYS_EXE yosys REQUIRED)
+  add_executable(test_elaboration tb/test_elaboration.cpp)
+  target_link_libraries(test_elaboration PRIVATE polardot_golden polardot_catch_main polardot_warnings)
+  target_compile_definitions(test_elaboration PRIVATE
+      POLARDOT_VERILATOR="${POLARDOT_VERILATOR_EXE}" POLARDOT_YOSYS="${POLARDOT_YOSYS_EXE}"
+      POLARDOT_IVERILOG="${IVERILOG}" POLARDOT_VVP="${VVP}"
+      POLARDOT_RTL_DIR="${POLARDOT_RTL_DIR}"
+      POLARDOT_ICARUS_DIR="${CMAKE_SOURCE_DIR}/tb/icarus")
+  catch_discover_tests(test_elaboration TEST_PREFIX "elab: " PROPERTIES TIMEOUT 300)
 
   # TLM-2.0 targets; the cycle-accurate one runs the C++ Verilated build.
   add_executable(test_tlm tb/test_tlm.cpp)
@@ -417,5 +480,34 @@ if(BUILD_TESTING)
            COMMAND bash ${CMAKE_SOURCE_DIR}/synth/synth.sh --check
                    --out ${CMAKE_BINARY_DIR}/synth)
   set_tests_properties(synth.ice40_fig2_and_pipe
-                       PROPERTIES TIMEOUT 600)
+                       PROPERTIES TIMEOUT 600 FIXTURES_SETUP synth_out)
+
+  # Generated blocks of README.md and docs/ (scripts/docs.py): each must be
+  # what the current RTL and tools give, for the deterministic figures
+  # (cell counts, accuracies, clocks per result).  `make docs` rewrites them.
+  # The synth block reads the synth test's output in build/synth.
+  foreach(block IN ITEMS synth-table sim-summary accuracy-table cost-summary bench-summary
+                         render-summary render-caption verify-summary)
+    string(REPLACE "-" "_" tname ${block})
+    add_test(NAME docs.${tname}
+             COMMAND python3 ${CMAKE_SOURCE_DIR}/scripts/docs.py check --fast --only ${block}
+                     --build ${CMAKE_BINARY_DIR})
+    # 77: bench-summary before any `make bench` (no docs/performance.json)
+    set_tests_properties(docs.${tname} PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+  endforeach()
+  set_tests_properties(docs.synth_table PROPERTIES FIXTURES_REQUIRED synth_out)
+  # The README's commands on examples/*.csv give examples/*.expected.csv.
+  add_test(NAME examples.readme_commands
+           COMMAND python3 ${CMAKE_SOURCE_DIR}/scripts/docs.py examples --build ${CMAKE_BINARY_DIR})
+  # The scripts' own tests (Debian's python3-pytest, scripts/setup-deps.sh).
+  find_program(POLARDOT_PYTEST NAMES pytest-3 pytest)
+  if(POLARDOT_PYTEST)
+    add_test(NAME scripts.pytest
+             COMMAND ${POLARDOT_PYTEST} -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/scripts/tests)
+    # test_exit_statuses.py runs the tools of this build.
+    set_tests_properties(scripts.pytest PROPERTIES ENVIRONMENT POLARDOT_BUILD=${CMAKE_BINARY_DIR})
+  else()
+    add_test(NAME scripts.pytest COMMAND sh -c
+             "echo 'pytest not found: apt-get install python3-pytest (make deps)' >&2; exit 1")
+  endif()
 endif()

@@ -7,7 +7,7 @@ PROM    := $(BUILD)/polardot-prom
 SEED    ?= 1
 RANDOM_VECTORS ?= 100000
 
-.PHONY: help deps configure build test test-sanitize fuzz formal soak sim sim-sc wave wave-fst wave-png prom lint synth report render bench verify-exhaustive clean
+.PHONY: help deps configure build test test-sanitize fuzz formal soak sim sim-sc wave wave-fst wave-png prom lint synth report render bench verify-exhaustive docs docs-check clean
 
 help:
 	@echo "polardot make targets:"
@@ -25,16 +25,19 @@ help:
 	@echo "  make wave-png  regenerate docs/wave.png (GTKWave under Xvfb)"
 	@echo "  make prom    regenerate the PROM1 tables in rtl/prom/ from the golden model"
 	@echo "  make lint    verilator --lint-only -Wall on all RTL"
-	@echo "  make synth   Yosys synth_ice40 on the Fig. 2 block; resources and checks"
+	@echo "  make synth   Yosys synth_ice40 on both blocks (Fig. 2 and pipelined); resources and checks"
 	@echo "  make render  the README's picture: a 512x512 bump-mapped torus through the RTL,"
 	@echo "               its double-precision reference and error map -> docs/render*.png"
 	@echo "  make report  the cost study: every formula's block synthesized, placed and routed"
-	@echo "               (HX8K, UP5K), accuracy, chart -> docs/hardware.md (about 8 min after the build)"
+	@echo "               (HX8K, UP5K), accuracy, chart -> docs/hardware.md (about 4 min after the build)"
 	@echo "  make bench   results per second: golden model, Verilated blocks bare and checked, VCD/FST,"
 	@echo "               SystemC, Icarus, 1-2 threads, Verilator option variants -> docs/performance.md"
 	@echo "  make verify-exhaustive  the pipelined block against the golden model on all 2^36 distinct"
 	@echo "               inputs at 12/12, all cores (SHARD=$(SHARD), VERIFY_DIR=$(VERIFY_DIR)); resumes"
-	@echo "  make clean   remove $(BUILD)/"
+	@echo "  make docs    refill every generated block of README.md and docs/ from the current"
+	@echo "               build (synthesis, simulation, accuracy; docs/hardware.md, docs/performance.json)"
+	@echo "  make docs-check  fail if a generated block differs from what the current code gives"
+	@echo "  make clean   remove every build directory: $(CLEAN_DIRS)"
 	@echo "Variables: BUILD=$(BUILD) JOBS=$(JOBS) SEED=$(SEED)"
 	@echo "sim and test install missing Debian packages first (as root; else they print the command)."
 
@@ -118,6 +121,7 @@ RENDER_ARGS ?= --scene torus --shading cook-torrance --size 512
 render: build
 	$(BUILD)/polardot-render $(RENDER_ARGS) -o docs/render.png \
 	  --reference docs/render_ref.png --error-map docs/render_err.png
+	python3 scripts/docs.py write --build $(BUILD) --only render-summary --only render-caption
 
 # The cost study (docs/hardware.md): synth/cost.sh on every block with place
 # and route, then the accuracy sweeps, the operation counts and the chart.
@@ -126,11 +130,13 @@ report: build
 	bash synth/cost.sh --sweep --out $(BUILD)/cost-sweep --jobs $(JOBS)
 	python3 scripts/report.py --build $(BUILD) --cost $(BUILD)/cost --sweep $(BUILD)/cost-sweep \
 	  --out docs/hardware.md --png docs/hardware.png
+	python3 scripts/docs.py write --build $(BUILD) --only cost-summary
 
 # Performance (docs/performance.md): every figure the median of repeated
 # runs, measured in one go so the ratios compare like with like.
 bench: build
 	python3 scripts/bench.py --build $(BUILD) --jobs $(JOBS) --pgo-build $(BUILD)-pgo
+	python3 scripts/docs.py write --build $(BUILD) --only bench-summary
 
 # Every distinct input at 12/12 (docs/performance.md): the SUM3 test, then
 # 4096 units on all cores, each unit's record synced to VERIFY_DIR so that
@@ -140,7 +146,24 @@ VERIFY_DIR ?= $(BUILD)/verify
 SHARD ?= 1/1
 verify-exhaustive: build
 	$(BUILD)/polardot-verify --out $(VERIFY_DIR) --shard $(SHARD) --threads $(JOBS)
-	@if [ "$(SHARD)" = "1/1" ]; then python3 scripts/bench.py --record-verify $(VERIFY_DIR); fi
+	@if [ "$(SHARD)" = "1/1" ]; then python3 scripts/bench.py --record-verify $(VERIFY_DIR) && \
+	  python3 scripts/docs.py write --build $(BUILD) --only verify-summary; fi
 
+# Generated blocks (scripts/docs.py): the synthesis table needs make synth's
+# output; the cost and bench summaries come from docs/hardware.md and
+# docs/performance.json, which make report and make bench write.
+docs: build
+	@bash synth/synth.sh --out $(BUILD)/synth
+	python3 scripts/docs.py write --build $(BUILD)
+
+docs-check: build
+	@bash synth/synth.sh --out $(BUILD)/synth >/dev/null
+	python3 scripts/docs.py check --build $(BUILD)
+	python3 scripts/docs.py examples --build $(BUILD)
+
+# Every build directory a target or script makes: the main one, PGO
+# (make bench), the fuzzing build (make fuzz, scripts/fuzz.sh's default) and
+# the sanitizer build (make test-sanitize).
+CLEAN_DIRS = $(sort $(BUILD) $(BUILD)-pgo $(BUILD)-fuzz $(SAN_BUILD) build-pgo build-fuzz)
 clean:
-	rm -rf $(BUILD) $(BUILD)-pgo
+	rm -rf $(CLEAN_DIRS)

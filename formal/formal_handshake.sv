@@ -13,7 +13,10 @@
 //              flight than the block has stages
 //   reset      the clock after a reset, nothing is offered and nothing is
 //              in flight
-// PROM1 holds the real table (PROM_FILE).
+//   in_reset   while rst_n is low, in_ready and out_valid are low: a vector
+//              offered during reset is not taken, and no result is offered
+// PROM1 is formal/polardot_rom_free.v in formal/prove.sh (PROM_FILE is only
+// passed through, and must not be empty: rtl/polardot_check.v).
 module formal_handshake #(
     parameter integer DESIGN  = 0,
     parameter integer ANGLE_W = 12,
@@ -86,6 +89,9 @@ module formal_handshake #(
     end
     if (WITNESS == 0 && past_valid && $past(!rst_n)) begin
       reset : assert (!out_valid && in_flight == 0);
+    end
+    if (WITNESS == 0 && !rst_n) begin
+      in_reset : assert (!in_ready && !out_valid);
     end
   end
 endmodule

@@ -2,7 +2,9 @@
 # Bounded proofs of the handshake properties (formal/formal_handshake.sv)
 # with Yosys' SAT solver: from reset, for every input sequence of DEPTH
 # clocks (any vectors, any input gaps, any output stalls, resets at any
-# time), no assertion fails.  PROM1 is replaced by formal/polardot_rom_free.v
+# time), no assertion fails.  The RTL is read with -defer, so each block is
+# elaborated once, with the PROM_FILE set here (rtl/polardot_check.v rejects
+# an empty one; the free ROM ignores it).  PROM1 is replaced by formal/polardot_rom_free.v
 # (any word on every read), so the proof holds for every table.  A witness
 # run per design must find a trace where a stalled result is delivered, so
 # the assumptions are not vacuous.
@@ -21,9 +23,9 @@ run() {  # design witness
   local log="$out/${design}_witness${witness}.log"
   yosys -q -l "$log" -p "
     read_verilog -formal $root/formal/polardot_rom_free.v
-    read_verilog $rtl/polardot_cos.v $rtl/polardot_pipereg.v $rtl/polardot_mul.v $rtl/polardot_combine.v $rtl/polardot_fig2.v $rtl/polardot_pipe.v
-    read_verilog -formal -sv $root/formal/formal_handshake.sv
-    chparam -set DESIGN $d -set WITNESS $witness formal_handshake
+    read_verilog -defer $rtl/polardot_check.v $rtl/polardot_cos.v $rtl/polardot_pipereg.v $rtl/polardot_mul.v $rtl/polardot_combine.v $rtl/polardot_fig2.v $rtl/polardot_pipe.v
+    read_verilog -defer -formal -sv $root/formal/formal_handshake.sv
+    chparam -set DESIGN $d -set WITNESS $witness -set PROM_FILE \"(free: polardot_rom_free.v)\" formal_handshake
     hierarchy -top formal_handshake
     proc; flatten; opt -fast; async2sync; opt; setundef -anyseq -undriven
     sat -seq $depth -prove-asserts -set-assumes -show-ports -dump_vcd $out/${design}_witness${witness}.vcd
@@ -36,7 +38,7 @@ for design in "${designs[@]}"; do
   witness=$(run "$design" 1)
   took=$(( SECONDS - start ))
   if [ "$result" = pass ] && [ "$witness" = fail ]; then
-    echo "formal $design: out_hold, no_phantom, bounded, reset hold for all inputs over $depth clocks from reset; witness trace found (${took} s)"
+    echo "formal $design: out_hold, no_phantom, bounded, reset, in_reset hold for all inputs over $depth clocks from reset; witness trace found (${took} s)"
   else
     echo "formal $design: FAILED (properties: $result, witness must fail: $witness); logs in $out"
     status=1

@@ -1,5 +1,6 @@
 // libFuzzer target: the option handling of polardot-sim and polardot-sim-sc
-// (sim/src/cli.cpp).  The input is split at newlines into argv.
+// (sim/src/cli.cpp) and the unknown-option scan (golden/src/tool_cli.cpp).
+// The input is split at newlines into argv.
 // Properties: no crash, no undefined behaviour, no exception other than
 // CLI11's parse errors; accepted options satisfy their documented ranges.
 #include <CLI/CLI.hpp>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "polardot/sim/cli.hpp"
+#include "polardot/tool_cli.hpp"
 
 namespace {
 [[noreturn]] void fail() {
@@ -36,6 +38,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     CLI::App app{"fuzz"};
     polardot::sim::SimOptions o;
     polardot::sim::add_sim_options(app, o);
+    // The unknown-option scan that every tool runs before parsing.
+    std::vector<const char*> cargv(argv.begin(), argv.end());
+    const std::string unknown =
+        polardot::unknown_option_message(app, static_cast<int>(cargv.size()), cargv.data());
+    if (!unknown.empty() && unknown.rfind("unknown option -", 0) != 0) fail();
     try {
         app.parse(static_cast<int>(argv.size()), argv.data());
     } catch (const CLI::Error&) {

@@ -1,10 +1,13 @@
 // libFuzzer target: the CSV vector reader (sim/src/vector_io.cpp).
-// The first byte picks the unit and the widths, the rest is the file.
+// The first byte picks the widths, the unit and whether it was given as
+// --units (else the header's, else codes); the rest is the file.
 // Properties: no crash, no undefined behaviour, no exception other than
-// InputError; every vector read is in range, evaluates, and survives a
-// write-read round trip unchanged.
+// InputError; the unit used is the one given, when given; every vector
+// read is in range, evaluates, and survives a write-read round trip
+// unchanged.
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -25,10 +28,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     using namespace polardot;
     const Widths w = kWidths[data[0] % 5];
     const AngleUnit unit = static_cast<AngleUnit>((data[0] / 5) % 3);
+    const std::optional<AngleUnit> given =
+        (data[0] / 15) % 2 ? std::optional<AngleUnit>(unit) : std::nullopt;
     std::istringstream in(std::string(reinterpret_cast<const char*>(data + 1), size - 1));
     std::vector<AngleVector> vectors;
     try {
-        vectors = sim::read_vectors(in, "fuzz.csv", w, unit);
+        sim::VectorFile file = sim::read_vector_file(in, "fuzz.csv", w, given);
+        if (given && (file.unit != *given || file.unit_from != sim::UnitFrom::option)) fail();
+        if (!file.warning.empty() && file.warning.rfind("fuzz.csv: ", 0) != 0) fail();
+        vectors = std::move(file.vectors);
     } catch (const sim::InputError& e) {
         if (std::string(e.what()).rfind("fuzz.csv", 0) != 0) fail();  // names the source
         return 0;

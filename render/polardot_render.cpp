@@ -13,28 +13,13 @@
 #include <string>
 
 #include "polardot/output_file.hpp"
+#include "polardot/prom_locate.hpp"
 #include "polardot/render/image.hpp"
 #include "polardot/render/render.hpp"
-
-namespace {
-// Write to a temporary beside the target and rename it into place, so a
-// failure or a kill never leaves a truncated PNG under the name asked for.
-void write_png_into_place(const std::string& path, const polardot::render::RgbImage& image) {
-    const std::string temp = polardot::temporary_name_for(path);
-    polardot::track_temporary(temp);
-    try {
-        polardot::render::write_png(temp, image);
-        polardot::rename_into_place(temp, path);
-    } catch (...) {
-        std::remove(temp.c_str());
-        polardot::untrack_temporary(temp);
-        throw;
-    }
-    polardot::untrack_temporary(temp);
-}
-}  // namespace
+#include "polardot/tool_cli.hpp"
 
 int main(int argc, char** argv) {
+    polardot::check_standard_output_at_exit("polardot-render");
     using namespace polardot::render;
     CLI::App app{
         "polardot-render: a bump-mapped scene shaded through the simulated hardware.\n"
@@ -88,23 +73,27 @@ int main(int argc, char** argv) {
     app.add_option("--error-gain", gain, "amplification of the error map")
         ->capture_default_str()
         ->check(CLI::Range(1, 255));
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::ParseError& e) {
-        return app.exit(e) == 0 ? 0 : 2;
+    std::string prom_dir;
+    polardot::add_prom_dir_option(app, prom_dir);
+    if (const int rc = polardot::parse_command_line(app, argc, argv, "polardot-render"); rc >= 0) {
+        return rc;
     }
     o.scene = scenes.at(scene_name);
     o.shading = shadings.at(shading_name);
     const Engine engine = engines.at(engine_name);
     try {
+        if (engine == Engine::rtl) {  // PROM1's table, found and checked before anything runs
+            polardot::set_prom_dir(prom_dir);
+            (void)polardot::prom_table(polardot::Widths{12, 12});
+        }
         for (const std::string* path : {&output, &reference, &errors}) {
             if (path->empty()) continue;
-            polardot::check_writable_target(*path);
             const std::filesystem::path parent = std::filesystem::path(*path).parent_path();
             if (!parent.empty() && !std::filesystem::is_directory(parent)) {
                 throw std::runtime_error("cannot write " + *path + ": no directory " +
                                          parent.string());
             }
+            polardot::check_writable_target(*path);
         }
         std::optional<HeightMap> map;
         if (!bump_png.empty()) {
@@ -123,9 +112,9 @@ int main(int argc, char** argv) {
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         if (big) std::fprintf(stderr, "\n");
         const RenderResult ref = engine == Engine::exact ? r : render(o, Engine::exact);
-        write_png_into_place(output, r.image);
-        if (!reference.empty()) write_png_into_place(reference, ref.image);
-        if (!errors.empty()) write_png_into_place(errors, error_map(r.image, ref.image, gain));
+        write_png(output, r.image);
+        if (!reference.empty()) write_png(reference, ref.image);
+        if (!errors.empty()) write_png(errors, error_map(r.image, ref.image, gain));
         std::fprintf(
             stderr,
             "polardot-render: %s, %dx%d, %s, engine %s\n"

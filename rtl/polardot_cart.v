@@ -35,12 +35,18 @@ module polardot_cart #(
     output wire signed [COS_W+1:0] dot_o
 );
 
+  // Parameter ranges (rtl/polardot_check.v): out of range stops elaboration.
+  polardot_check #(
+      .MODULE("polardot_cart"),
+      .COS_W (COS_W)
+  ) u_check ();
+
   localparam integer CW = COS_W + 1;  // one component
 
   reg           valid_q;
   reg [6*CW-1:0] rg_q;  // {nx, ny, nz, lx, ly, lz}
   wire          take;
-  assign in_ready_o = !valid_q || take;
+  assign in_ready_o = rst_ni && (!valid_q || take);  // low in reset: nothing is taken then
 
   always @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin

@@ -36,8 +36,9 @@
 //
 // Parameters
 //   COS_W       cosine fraction bits
-//   STAGES      register stages, 0..3 (latency in clocks)
-//   MUL_CHUNKS  slices of SUM5 in MUL1 when STAGES >= 1 (1..4)
+//   STAGES      register stages (latency in clocks)
+//   MUL_CHUNKS  slices of SUM5 in MUL1 when STAGES >= 1
+//   (ranges: rtl/polardot_check.v)
 //
 // Ports
 //   clk_i   1                            clock (STAGES >= 1)
@@ -58,6 +59,14 @@ module polardot_combine #(
     input  wire signed [COS_W:0]              c_i,
     output wire signed [COS_W+1:0]            dot_o
 );
+
+  // Parameter ranges (rtl/polardot_check.v): out of range stops elaboration.
+  polardot_check #(
+      .MODULE    ("polardot_combine"),
+      .COS_W     (COS_W),
+      .STAGES    (STAGES),
+      .MUL_CHUNKS(MUL_CHUNKS)
+  ) u_check ();
 
   localparam integer PROD_W = 2 * COS_W + 4;  // |SUM6| < 2^(2 COS_W + 2)
   localparam signed [COS_W+1:0] ONE = {2'b01, {COS_W{1'b0}}};  // 2^COS_W: 1.0 x 2^-COS_W

@@ -26,6 +26,12 @@ module polardot_combine_cart #(
     output wire signed [COS_W+1:0] dot_o
 );
 
+  // Parameter ranges (rtl/polardot_check.v): out of range stops elaboration.
+  polardot_check #(
+      .MODULE("polardot_combine_cart"),
+      .COS_W (COS_W)
+  ) u_check ();
+
   localparam integer D_W = 2 * COS_W + 4;  // three products of 2 COS_W + 2 bits
   localparam signed [D_W-1:0] HALF_LSB = {{(COS_W + 4) {1'b0}}, 1'b1, {(COS_W - 1) {1'b0}}};  // 2^(COS_W - 1): 1/2 LSB x 2^-2COS_W
 

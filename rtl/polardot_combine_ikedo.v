@@ -28,6 +28,12 @@ module polardot_combine_ikedo #(
     output wire signed [COS_W+1:0] dot_o
 );
 
+  // Parameter ranges (rtl/polardot_check.v): out of range stops elaboration.
+  polardot_check #(
+      .MODULE("polardot_combine_ikedo"),
+      .COS_W (COS_W)
+  ) u_check ();
+
   localparam integer D_W = 3 * COS_W + 4;  // |SUM_D| < 2^(3 COS_W + 2), with headroom
   localparam signed [COS_W+1:0] ONE = {2'b01, {COS_W{1'b0}}};  // 2^COS_W: 1.0 x 2^-COS_W
   localparam signed [D_W-1:0] HALF_LSB = {{(COS_W + 4) {1'b0}}, 1'b1, {(2 * COS_W - 1) {1'b0}}};  // 2^(2 COS_W - 1): 1/2 LSB x 2^-3COS_W

@@ -30,6 +30,12 @@ module polardot_combine_pts #(
     output wire signed [COS_W+1:0] dot_o
 );
 
+  // Parameter ranges (rtl/polardot_check.v): out of range stops elaboration.
+  polardot_check #(
+      .MODULE("polardot_combine_pts"),
+      .COS_W (COS_W)
+  ) u_check ();
+
   localparam integer D_W = 2 * COS_W + 4;  // |SUM_D| < 2^(2 COS_W + 2)
   localparam signed [D_W-1:0] HALF_LSB = {{(COS_W + 3) {1'b0}}, 1'b1, {COS_W{1'b0}}};  // 2^COS_W: 1/2 LSB x 2^-(2 COS_W + 1)
 

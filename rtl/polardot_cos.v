@@ -23,7 +23,7 @@
 //               +------------> zero_q, neg_q ---> [force 0, negate] --> cos_o
 //
 // Parameters
-//   ANGLE_W    angle code width (>= 3)
+//   ANGLE_W    angle code width
 //   COS_W      ROM word width; cos_o is COS_W+1 bits signed
 //   PROM_FILE  absolute path of the quarter-wave table (see polardot-prom)
 //
@@ -44,7 +44,18 @@ module polardot_cos #(
     output wire signed [  COS_W:0] cos_o
 );
 
-  localparam integer ADDR_W = ANGLE_W - 2;
+  // Parameter ranges (rtl/polardot_check.v): out of range stops elaboration.
+  polardot_check #(
+      .MODULE   ("polardot_cos"),
+      .ANGLE_W  (ANGLE_W),
+      .COS_W    (COS_W),
+      .PROM_FILE(PROM_FILE)
+  ) u_check ();
+
+  // Clamped at 1 so that a rejected ANGLE_W of 2 still elaborates far enough
+  // for every tool to print u_check's message (Icarus stops at a reversed
+  // part select first).
+  localparam integer ADDR_W = (ANGLE_W > 2) ? ANGLE_W - 2 : 1;
 
   wire [       1:0] quad = angle_i[ANGLE_W-1:ANGLE_W-2];  // 2 bits, quarter turns
   wire [ADDR_W-1:0] rem = angle_i[ADDR_W-1:0];  // ADDR_W bits, x 2*pi/2^ANGLE_W

@@ -27,7 +27,10 @@
 // Stalls: when the output register is full and not taken, the result in
 // RG5..RG7 cannot move on; the read stage (MX1, PROM1, RG1..RG4) then
 // freezes before its next read would overwrite RG5.  in_ready_o depends on
-// registered state only (no combinational path from out_ready_i).
+// registered state and rst_ni only (no combinational path from out_ready_i).
+//
+// Reset: while rst_ni is low, in_ready_o and out_valid_o are low, so a
+// vector offered during reset is not taken and no result is offered.
 //
 // Parameters
 //   ANGLE_W    angle code width: code k means 2*pi*k / 2^ANGLE_W
@@ -63,6 +66,14 @@ module polardot_fig2 #(
     input  wire                     out_ready_i,
     output wire signed [ COS_W+1:0] dot_o
 );
+
+  // Parameter ranges (rtl/polardot_check.v): out of range stops elaboration.
+  polardot_check #(
+      .MODULE   ("polardot_fig2"),
+      .ANGLE_W  (ANGLE_W),
+      .COS_W    (COS_W),
+      .PROM_FILE(PROM_FILE)
+  ) u_check ();
 
   // Which sum MX1 passes to PROM1, and which register the read lands in.
   localparam [1:0] SEL_SUM1 = 2'd0;  // G2 -> RG5
@@ -112,8 +123,9 @@ module polardot_fig2 #(
   );
 
   // A freeze happens only while phase_q is SEL_SUM2, so taking a vector in
-  // SEL_SUM3 never collides with one.
-  assign in_ready_o = !busy_q || (phase_q == SEL_SUM3);
+  // SEL_SUM3 never collides with one.  Low while rst_ni is low: a vector
+  // offered during reset is not taken.
+  assign in_ready_o = rst_ni && (!busy_q || (phase_q == SEL_SUM3));
   wire in_fire = in_valid_i && in_ready_o;
 
   always @(posedge clk_i or negedge rst_ni) begin

@@ -45,6 +45,15 @@ module polardot_kim #(
     output wire signed [ COS_W+1:0] dot_o
 );
 
+  // Parameter ranges (rtl/polardot_check.v): out of range stops elaboration.
+  polardot_check #(
+      .MODULE   ("polardot_kim"),
+      .ANGLE_W  (ANGLE_W),
+      .COS_W    (COS_W),
+      .ONE_PROM (ONE_PROM),
+      .PROM_FILE(PROM_FILE)
+  ) u_check ();
+
   localparam integer LOOKUPS = 5;
   localparam integer CW = COS_W + 1;  // one cosine: COS_W+1 bits signed, x 2^-COS_W
 

@@ -27,13 +27,14 @@
 //                 LOOKUPS + 2.
 // The set on cos_o is consumed on an edge with cos_valid_o and take_i high.
 // in_ready_o depends on take_i combinationally in both modes (valid/ready
-// allows it); no valid waits for a ready.
+// allows it); no valid waits for a ready.  While rst_ni is low, in_ready_o
+// and cos_valid_o are low: a word offered during reset is not taken.
 //
 // Parameters
 //   ANGLE_W    angle code width
 //   COS_W      PROM1 word width; each cosine is COS_W+1 bits signed, x 2^-COS_W
 //   IN_W       width of the input word (the angles of one vector)
-//   LOOKUPS    cosine reads per result (>= 2)
+//   LOOKUPS    cosine reads per result
 //   ONE_PROM   0: LOOKUPS copies of PROM1, 1: one PROM1
 //   PROM_FILE  absolute path of PROM1's $readmemh file
 //
@@ -66,6 +67,17 @@ module polardot_lookups #(
     output wire [LOOKUPS*(COS_W+1)-1:0]     cos_o
 );
 
+  // Parameter ranges (rtl/polardot_check.v): out of range stops elaboration.
+  polardot_check #(
+      .MODULE   ("polardot_lookups"),
+      .ANGLE_W  (ANGLE_W),
+      .COS_W    (COS_W),
+      .IN_W     (IN_W),
+      .LOOKUPS  (LOOKUPS),
+      .ONE_PROM (ONE_PROM),
+      .PROM_FILE(PROM_FILE)
+  ) u_check ();
+
   localparam integer CW = COS_W + 1;  // one cosine: COS_W+1 bits signed, x 2^-COS_W
 
   reg [IN_W-1:0] held_q;  // the input angles (RG1..RG4 of Fig. 2)
@@ -81,7 +93,7 @@ module polardot_lookups #(
       wire en3 = !valid_q[3] || take_i;  // cos_q
       wire en2 = !valid_q[2] || en3;  // PROM1 copies
       wire en1 = !valid_q[1] || en2;  // held_q
-      assign in_ready_o  = en1;
+      assign in_ready_o  = rst_ni && en1;  // low in reset: nothing is taken then
       assign cos_valid_o = valid_q[3];
 
       always @(posedge clk_i or negedge rst_ni) begin
@@ -129,7 +141,7 @@ module polardot_lookups #(
       wire           adv = !(set_valid_q && !take_i);  // freeze while a set waits
       wire           issue = busy_q && adv;
       wire           last_issue = issue && (phase_q == last);
-      assign in_ready_o  = !busy_q || last_issue;
+      assign in_ready_o  = rst_ni && (!busy_q || last_issue);  // low in reset
       assign cos_valid_o = set_valid_q;
 
       reg [ANGLE_W-1:0] mx1;  // ANGLE_W bits: the angle read now

@@ -12,7 +12,8 @@
 // Parameters
 //   A_W      width of a_i (signed)
 //   B_W      width of b_i (signed)
-//   CHUNKS   slices of b_i (1..4); the top slice carries the sign
+//   CHUNKS   slices of b_i; the top slice carries the sign
+//   (ranges: rtl/polardot_check.v)
 //   REG      1: register the partial products (one clock of latency)
 //
 // Ports
@@ -33,22 +34,40 @@ module polardot_mul #(
     output wire signed [A_W+B_W-1:0] p_o
 );
 
-  localparam integer P_W = A_W + B_W;
-  localparam integer SL_W = (B_W + CHUNKS - 1) / CHUNKS;  // bits of a low slice
-  localparam integer TOP_W = B_W - (CHUNKS - 1) * SL_W;  // bits of the top slice (signed)
+  // Parameter ranges (rtl/polardot_check.v): out of range stops elaboration.
+  polardot_check #(
+      .MODULE("polardot_mul"),
+      .A_W   (A_W),
+      .B_W   (B_W),
+      .CHUNKS(CHUNKS),
+      .REG   (REG)
+  ) u_check ();
 
-  wire [CHUNKS*P_W-1:0] pp_q;  // CHUNKS partial products after the optional register, aligned
+  localparam integer P_W = A_W + B_W;
+  // The slice count, clamped to [1, min(4, B_W)] so that a rejected CHUNKS
+  // still elaborates far enough for u_check's message (equal to CHUNKS for
+  // every accepted value).
+  localparam integer NCH_HI = (B_W < 4) ? ((B_W < 1) ? 1 : B_W) : 4;
+  localparam integer NCH = (CHUNKS < 1) ? 1 : (CHUNKS > NCH_HI) ? NCH_HI : CHUNKS;
+  // Low slices of ceil(B_W / NCH) bits, unless that leaves the top slice no
+  // bit (B_W = 9, NCH = 4: 3 + 3 + 3 + 0); then floor(B_W / NCH), which
+  // always leaves it at least one (B_W >= NCH).
+  localparam integer SL_CEIL = (B_W + NCH - 1) / NCH;
+  localparam integer SL_W = (B_W - (NCH - 1) * SL_CEIL >= 1) ? SL_CEIL : B_W / NCH;  // bits of a low slice
+  localparam integer TOP_W = B_W - (NCH - 1) * SL_W;  // bits of the top slice (signed), >= 1
+
+  wire [NCH*P_W-1:0] pp_q;  // NCH partial products after the optional register, aligned
 
   // Each partial product is registered at its natural width (no sign copies
   // in the register: Yosys 0.23 ice40_dsp packs such a register into
   // SB_MAC16 and leaves the copies undriven), then sign-extended and shifted.
   genvar k;
   generate
-    for (k = 0; k < CHUNKS; k = k + 1) begin : g_slice
-      localparam integer S_W = (k == CHUNKS - 1) ? TOP_W : SL_W + 1;  // slice bits (signed)
+    for (k = 0; k < NCH; k = k + 1) begin : g_slice
+      localparam integer S_W = (k == NCH - 1) ? TOP_W : SL_W + 1;  // slice bits (signed)
       localparam integer N_W = A_W + S_W;  // natural product width
       wire signed [S_W-1:0] slice;
-      if (k == CHUNKS - 1) begin : g_top
+      if (k == NCH - 1) begin : g_top
         assign slice = b_i[B_W-1:k*SL_W];  // TOP_W bits signed, x 2^(k SL_W)
       end else begin : g_low
         assign slice = $signed({1'b0, b_i[k*SL_W+:SL_W]});  // SL_W+1 bits, >= 0
@@ -76,11 +95,11 @@ module polardot_mul #(
 
   // The sum of the slices, P_W bits signed (exact: the product fits P_W).
   generate
-    if (CHUNKS == 1) begin : g_one
+    if (NCH == 1) begin : g_one
       assign p_o = pp_q[P_W-1:0];
-    end else if (CHUNKS == 2) begin : g_two
+    end else if (NCH == 2) begin : g_two
       assign p_o = $signed(pp_q[0+:P_W]) + $signed(pp_q[P_W+:P_W]);
-    end else if (CHUNKS == 3) begin : g_three
+    end else if (NCH == 3) begin : g_three
       assign p_o = $signed(pp_q[0+:P_W]) + $signed(pp_q[P_W+:P_W]) + $signed(pp_q[2*P_W+:P_W]);
     end else begin : g_four
       wire signed [P_W-1:0] lo = $signed(pp_q[0+:P_W]) + $signed(pp_q[P_W+:P_W]);  // slices 0, 1

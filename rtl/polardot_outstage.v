@@ -38,13 +38,20 @@ module polardot_outstage #(
     output wire [WIDTH-1:0]        dot_o
 );
 
+  // Parameter ranges (rtl/polardot_check.v): out of range stops elaboration.
+  polardot_check #(
+      .MODULE("polardot_outstage"),
+      .WIDTH (WIDTH),
+      .STAGES(STAGES)
+  ) u_check ();
+
   reg             out_valid_q;
   reg [WIDTH-1:0] dot_q;  // the result, as the arithmetic gives it
   wire            en_out = !out_valid_q || out_ready_i;  // dot_q loads
   wire            last_valid;  // the arithmetic's last stage holds a result
 
   generate
-    if (STAGES == 0) begin : g_comb
+    if (STAGES <= 0) begin : g_comb  // (< 0 is rejected by u_check)
       assign take_o     = en_out;
       assign last_valid = valid_i;
       assign stage_en_o = 1'b0;

@@ -22,7 +22,7 @@
 //   COS_W      PROM1 word width; results are x 2^-COS_W
 //   ONE_PROM   0: 3 PROM1 copies, 1: one PROM1 through a multiplexer
 //   PROM_FILE  absolute path of PROM1's $readmemh file
-//   STAGES     register stages in the arithmetic (0..3), see polardot_combine
+//   STAGES     register stages in the arithmetic, see polardot_combine
 //   MUL_CHUNKS slices of MUL1 when STAGES >= 1
 //
 // Ports: as polardot_fig2.
@@ -49,6 +49,17 @@ module polardot_paper #(
     input  wire                     out_ready_i,
     output wire signed [ COS_W+1:0] dot_o
 );
+
+  // Parameter ranges (rtl/polardot_check.v): out of range stops elaboration.
+  polardot_check #(
+      .MODULE    ("polardot_paper"),
+      .ANGLE_W   (ANGLE_W),
+      .COS_W     (COS_W),
+      .ONE_PROM  (ONE_PROM),
+      .STAGES    (STAGES),
+      .MUL_CHUNKS(MUL_CHUNKS),
+      .PROM_FILE (PROM_FILE)
+  ) u_check ();
 
   localparam integer LOOKUPS = 3;
   localparam integer CW = COS_W + 1;  // one cosine: COS_W+1 bits signed, x 2^-COS_W

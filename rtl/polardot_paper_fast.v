@@ -30,6 +30,14 @@ module polardot_paper_fast #(
     output wire signed [ COS_W+1:0] dot_o
 );
 
+  // Parameter ranges (rtl/polardot_check.v): out of range stops elaboration.
+  polardot_check #(
+      .MODULE   ("polardot_paper_fast"),
+      .ANGLE_W  (ANGLE_W),
+      .COS_W    (COS_W),
+      .PROM_FILE(PROM_FILE)
+  ) u_check ();
+
   localparam integer STAGES = 2;  // register stages in the arithmetic
   localparam integer MUL_CHUNKS = 4;  // slices of MUL1
 

@@ -22,6 +22,9 @@
 // out_ready_i combinationally (through the stage enables), as valid/ready
 // allows; valid never depends on ready.
 //
+// Reset: while rst_ni is low, in_ready_o and out_valid_o are low, so a
+// vector offered during reset is not taken and no result is offered.
+//
 // Parameters
 //   ANGLE_W    angle code width: code k means 2*pi*k / 2^ANGLE_W
 //   COS_W      PROM word width; results are x 2^-COS_W
@@ -49,6 +52,14 @@ module polardot_pipe #(
     output wire signed [ COS_W+1:0] dot_o
 );
 
+  // Parameter ranges (rtl/polardot_check.v): out of range stops elaboration.
+  polardot_check #(
+      .MODULE   ("polardot_pipe"),
+      .ANGLE_W  (ANGLE_W),
+      .COS_W    (COS_W),
+      .PROM_FILE(PROM_FILE)
+  ) u_check ();
+
   reg [3:1] valid_q;  // stage 1: RG1..RG4, stage 2: PROM reads, stage 3: RG5..RG7
   reg       out_valid_q;
 
@@ -58,7 +69,7 @@ module polardot_pipe #(
   wire      en2 = !valid_q[2] || en3;  // PROM1 copies
   wire      en1 = !valid_q[1] || en2;  // RG1..RG4
 
-  assign in_ready_o = en1;
+  assign in_ready_o = rst_ni && en1;  // low in reset: nothing is taken then
 
   // ---------------------------------------------------------------- stage 1
   reg [ANGLE_W-1:0] rg1_q, rg2_q, rg3_q, rg4_q;  // aN, bN, aL, bL codes

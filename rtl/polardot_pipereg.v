@@ -23,6 +23,13 @@ module polardot_pipereg #(
     output wire [WIDTH-1:0] q_o
 );
 
+  // Parameter ranges (rtl/polardot_check.v): out of range stops elaboration.
+  polardot_check #(
+      .MODULE("polardot_pipereg"),
+      .WIDTH (WIDTH),
+      .ENABLE(ENABLE)
+  ) u_check ();
+
   generate
     if (ENABLE != 0) begin : g_reg
       reg [WIDTH-1:0] q_q;

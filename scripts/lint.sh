@@ -4,7 +4,7 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 rtl="$root/rtl"
-common=("$rtl/polardot_rom.v" "$rtl/polardot_cos.v" "$rtl/polardot_pipereg.v" "$rtl/polardot_mul.v"
+common=("$rtl/polardot_check.v" "$rtl/polardot_rom.v" "$rtl/polardot_cos.v" "$rtl/polardot_pipereg.v" "$rtl/polardot_mul.v"
         "$rtl/polardot_combine.v")
 # The cost study's shell and arithmetic (docs/hardware.md).
 study=("$rtl/polardot_lookups.v" "$rtl/polardot_outstage.v" "$rtl/polardot_combine_kim.v"
@@ -47,5 +47,7 @@ for set in 12:12 8:8 10:14; do
   lint "polardot_cart COS_W=$c" "${common[@]}" "${study[@]}" "$rtl/polardot_cart.v" \
        --top-module polardot_cart -GCOS_W="$c"
 done
-lint "polardot_rom" "$rtl/polardot_rom.v" --top-module polardot_rom
+lint "polardot_rom" "$rtl/polardot_check.v" "$rtl/polardot_rom.v" --top-module polardot_rom \
+     -GMEM_FILE="\"$rtl/prom/polardot_cos_a12_c12.hex\""
+lint "polardot_check" "$rtl/polardot_check.v" --top-module polardot_check
 exit $status

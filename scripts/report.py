@@ -43,10 +43,23 @@ FORMULAS = {
 }
 ORDER = ["cart", "kim", "ikedo", "pts", "paper"]
 
-COMMON = ["polardot_rom.v", "polardot_cos.v", "polardot_pipereg.v", "polardot_mul.v",
+COMMON = ["polardot_check.v", "polardot_rom.v", "polardot_cos.v", "polardot_pipereg.v", "polardot_mul.v",
           "polardot_combine.v", "polardot_lookups.v", "polardot_outstage.v",
           "polardot_combine_kim.v", "polardot_combine_ikedo.v", "polardot_combine_pts.v",
           "polardot_combine_cart.v"]
+
+
+# cost.sh's TSV columns shown in the Cost table, with their headers.
+COST_COLUMNS = [("config", "block"), ("clocks_per_result", "clk/res"), ("generic_gates", "gates"),
+                ("generic_ffs", "FFs"), ("rom_bits", "ROM bits"), ("hx8k_lut4", "HX8K LUT4"),
+                ("hx8k_carry", "CARRY"), ("hx8k_ff", "FF"), ("hx8k_ram40", "RAM40"),
+                ("up5k_lut4", "UP5K LUT4"), ("up5k_mac16", "MAC16"), ("up5k_ram40", "RAM40"),
+                ("fmax_hx8k_mhz", "Fmax HX8K MHz"), ("fmax_up5k_mhz", "Fmax UP5K MHz"),
+                ("mres_s_hx8k", "Mres/s HX8K"), ("mres_s_up5k", "Mres/s UP5K")]
+# The columns that the same RTL and tools always give alike (no place and
+# route): what --check compares with the committed page.
+DETERMINISTIC = ["clocks_per_result", "generic_gates", "generic_ffs", "rom_bits", "hx8k_lut4",
+                 "hx8k_carry", "hx8k_ff", "hx8k_ram40", "up5k_lut4", "up5k_mac16", "up5k_ram40"]
 
 
 def run(cmd, **kw):
@@ -224,7 +237,8 @@ def write_report(args):
     L.append("## The blocks\n")
     L.append("Every block has the valid/ready handshakes, asynchronous reset and result format "
              "of the Fig. 2 block (dot_o, COS_W + 2 bits, x 2^-COS_W), the PROM1 table of "
-             "SPEC section 2, exact integer arithmetic and one final rounding (round half up). "
+             "[formats.md](formats.md) (its PROM1 section), exact integer arithmetic and one "
+             "final rounding (round half up). "
              "The polar blocks share one shell (rtl/polardot_lookups.v: input register, "
              "cosine reads, cosine registers; rtl/polardot_outstage.v: output register); "
              "only the angles looked up and the arithmetic differ.  `_pipe` has one PROM1 copy "
@@ -300,15 +314,15 @@ def write_report(args):
              "register into SB_MAC16 and left sign copies undriven; rtl/polardot_mul.v "
              "registers each partial product at its own width so that cannot happen, and "
              "synth/cost.sh runs `check -assert` after DSP mapping (column `notes`).\n")
-    rows = []
-    for r in cost:
-        rows.append([r["config"], r["clocks_per_result"], r["generic_gates"], r["generic_ffs"],
-                     r["rom_bits"], r["hx8k_lut4"], r["hx8k_carry"], r["hx8k_ff"], r["hx8k_ram40"],
-                     r["up5k_lut4"], r["up5k_mac16"], r["up5k_ram40"], r["fmax_hx8k_mhz"],
-                     r["fmax_up5k_mhz"], r["mres_s_hx8k"], r["mres_s_up5k"]])
-    L.append(md_table(["block", "clk/res", "gates", "FFs", "ROM bits", "HX8K LUT4", "CARRY",
-                       "FF", "RAM40", "UP5K LUT4", "MAC16", "RAM40", "Fmax HX8K MHz",
-                       "Fmax UP5K MHz", "Mres/s HX8K", "Mres/s UP5K"], rows))
+    L.append("The `fig2` and `pipe` rows are the blocks that `make synth` (synth/synth.sh) "
+             "reports too, from the same RTL, but not the same figures: synth.sh runs one "
+             "`synth_ice40` on the block alone as the top, cost.sh runs it on the harness with "
+             "the block's hierarchy kept, in three steps with `check -assert` between them and "
+             "the harness's parameters applied by `chparam`, and the same logic comes out a "
+             "few LUT4 and SB_CARRY apart.  Each figure is the one its own flow gives; the README and "
+             "[pipeline.md](pipeline.md) quote synth.sh's.\n")
+    rows = [[r[k] for k, _ in COST_COLUMNS] for r in cost]
+    L.append(md_table([h for _, h in COST_COLUMNS], rows))
     L.append("")
     L.append(f"![cost chart]({os.path.basename(args.png)})\n")
 
@@ -485,6 +499,66 @@ def seed_spread(cost_dir, config, seeds):
     return fmax
 
 
+def md_rows(lines):
+    """The cells of markdown table lines, without the header's rule."""
+    return [[c.strip() for c in ln.strip().strip("|").split("|")] for ln in lines
+            if not set(ln.replace("|", "").strip()) <= set("-: ")]
+
+
+def parse_report(text):
+    """The Cost and Accuracy tables of a written docs/hardware.md, as
+    (cost rows by config, keyed like cost.tsv; accuracy keyed like
+    accuracy()): what the README's summary is made from."""
+    cost = section(text, "Cost")
+    accuracy = section(text, "Accuracy")
+    if not cost or not accuracy:
+        raise ValueError("docs/hardware.md has no Cost or Accuracy table")
+    head, *rows = md_rows(cost)
+    if head != [h for _, h in COST_COLUMNS]:
+        raise ValueError("docs/hardware.md: unexpected Cost columns %s" % head)
+    by = {r[0]: dict(zip([k for k, _ in COST_COLUMNS], r)) for r in rows}
+    acc = {}
+    for r in md_rows(accuracy)[1:]:
+        f = r[0].split()[-1]
+        acc[(f, "random")] = {"worst": float(r[4]), "rms": float(r[5]), "at": r[6]}
+        if r[1][:1].isdigit():
+            acc[(f, "exhaustive")] = {"worst": float(r[1]), "rms": float(r[2]),
+                                      "vectors": int(r[3])}
+    return by, acc
+
+
+README_ROWS = [("kim_pipe", "polardot_kim", "(2)"), ("ikedo_pipe", "polardot_ikedo", "(3) corrected"),
+               ("pts_pipe", "polardot_pts", "(5)"), ("paper_pipe", "polardot_paper", "(7)"),
+               ("paper_fast", "polardot_paper_fast", "(7), pipelined, latency 6"),
+               ("cart", "polardot_cart", "(1)")]
+
+
+def readme_summary(by, acc):
+    """The README's summary of docs/hardware.md: one result per clock on the
+    HX8K, each block's logic, block RAM, Fmax and worst error, and the
+    verdict on the paper's claim computed from them."""
+    L = ["| block | formula | SB_LUT4 | SB_RAM40_4K | Fmax | worst error (12/12) |",
+         "|---|---|---:|---:|---:|---:|"]
+    for cfg, top, formula in README_ROWS:
+        r = by[cfg]
+        fm = num(r["fmax_hx8k_mhz"])
+        f = "paper" if cfg.startswith("paper") else cfg.split("_")[0]
+        L.append("| `%s` | %s | %s | %s | %s | %.2f LSB |"
+                 % (top, formula, r["hx8k_lut4"], r["hx8k_ram40"],
+                    "%.0f MHz" % fm if fm is not None else "-", acc[(f, "random")]["worst"]))
+    lut = {c: num(by[c]["hx8k_lut4"]) for c, _, _ in README_ROWS}
+    lo, hi = sorted((lut["kim_pipe"] / lut["paper_pipe"], lut["ikedo_pipe"] / lut["paper_pipe"]))
+    tie = abs(lut["pts_pipe"] - lut["paper_pipe"]) / lut["paper_pipe"] * 100
+    up = {c: num(by[c]["up5k_lut4"]) for c in ("cart", "paper_pipe")}
+    L.append("")
+    L.append("On the HX8K, (2) and (3) take %.1f to %.1f times the LUTs of (7), and (5), which "
+             "gives the same bits, takes %.0f %% %s. On the UP5K, whose SB_MAC16 blocks carry the "
+             "Cartesian form's multipliers, (1) takes %.0f LUTs against %.0f for (7)."
+             % (lo, hi, tie, "fewer" if lut["pts_pipe"] < lut["paper_pipe"] else "more",
+                up["cart"], up["paper_pipe"]))
+    return "\n".join(L) + "\n"
+
+
 def section(text, title):
     """The lines of a section's table, from '## title' to the next '## '."""
     part = text.split("## " + title, 1)
@@ -521,6 +595,21 @@ def check(args):
             if key in acc_new and "not run" not in acc_new[key][0] and \
                     acc_new[key] != ln.split("|")[2:5] and "---" not in key:
                 problems.append(f"8/8 accuracy of {key.strip()} differs from {args.against}")
+        # The cell counts of every block this run synthesized: the same RTL
+        # and tools give the same counts, so the committed page must agree.
+        committed_cost = {}
+        try:
+            committed_cost, _ = parse_report(committed)
+        except ValueError as e:
+            problems.append(str(e))
+        for r in cost:
+            old = committed_cost.get(r["config"])
+            if old is None:
+                continue
+            for k in DETERMINISTIC:
+                if str(r[k]) != str(old[k]):
+                    problems.append(f"{r['config']}: {k} is {r[k]} now, {old[k]} in "
+                                    f"{args.against} (make report regenerates it)")
         for name in ("kim_pipe", "kim_seq", "ikedo_pipe", "ikedo_seq", "pts_pipe", "pts_seq",
                      "paper_pipe", "paper_seq", "paper_fast", "fig2", "pipe", "cart"):
             if not any(ln.startswith(f"| {name} |") for ln in section(committed, "Cost") or []):

@@ -2,7 +2,10 @@
 # Install what polardot needs from Debian's packages: apt-get when root,
 # otherwise print the exact command and stop.
 set -euo pipefail
-packages=(g++ make cmake python3 verilator catch2 libcli11-dev libsystemc-dev libpng-dev yosys nextpnr-ice40 gnuplot-nox gtkwave iverilog clang clang-tidy libclang-rt-14-dev)
+# python3-pytest runs the scripts' tests (CTest scripts.pytest); xvfb and
+# imagemagick (its `import`) are what make wave-png needs besides gtkwave
+# (scripts/wave-screenshot.sh).
+packages=(g++ make cmake python3 verilator catch2 libcli11-dev libsystemc-dev libpng-dev yosys nextpnr-ice40 gnuplot-nox gtkwave iverilog clang clang-tidy libclang-rt-14-dev python3-pytest xvfb imagemagick)
 missing=()
 for p in "${packages[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then

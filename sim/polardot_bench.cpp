@@ -10,9 +10,12 @@
 #include <string>
 #include <vector>
 
+#include "polardot/output_file.hpp"
+#include "polardot/prom_locate.hpp"
 #include "polardot/sim/bench_cases.hpp"
 #include "polardot/sim/fig2_models.hpp"
 #include "polardot/sim/vector_io.hpp"
+#include "polardot/tool_cli.hpp"
 
 namespace {
 
@@ -21,6 +24,7 @@ constexpr polardot::Widths kWidths{12, 12};
 }  // namespace
 
 int main(int argc, char** argv) {
+    polardot::check_standard_output_at_exit("polardot-bench");
     CLI::App app{
         "polardot-bench: results per second of the golden model and of the Verilated blocks\n"
         "(ANGLE_W=12, COS_W=12), bare and checked, with and without waveforms, on 1..N "
@@ -52,10 +56,17 @@ int main(int argc, char** argv) {
         ->check(CLI::ExistingFile);
     app.add_option("--trace-dir", trace_dir, "where the VCD and FST runs write (overwritten)")
         ->check(CLI::ExistingDirectory);
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::ParseError& e) {
-        return app.exit(e) == 0 ? 0 : 2;
+    std::string prom_dir;
+    polardot::add_prom_dir_option(app, prom_dir);
+    if (const int rc = polardot::parse_command_line(app, argc, argv, "polardot-bench"); rc >= 0) {
+        return rc;
+    }
+    try {  // PROM1's table, found and checked before anything runs
+        polardot::set_prom_dir(prom_dir);
+        (void)polardot::prom_table(kWidths);
+    } catch (const std::exception& e) {
+        std::cerr << "polardot-bench: " << e.what() << '\n';
+        return 2;
     }
     auto wanted = [&](const std::string& group) {
         if (only.empty()) return true;
@@ -73,7 +84,13 @@ int main(int argc, char** argv) {
     } else {
         try {
             std::ifstream in(input);
-            vectors = read_vectors(in, input, kWidths, parse_unit("code"));
+            VectorFile file = read_vector_file(in, input, kWidths, std::nullopt);
+            if (file.unit != AngleUnit::code) {
+                std::cerr << "polardot-bench: " << input << ": the header declares units "
+                          << unit_name(file.unit) << "; polardot-bench reads angle codes only\n";
+                return 2;
+            }
+            vectors = std::move(file.vectors);
         } catch (const std::exception& e) {
             std::cerr << "polardot-bench: " << e.what() << '\n';
             return 2;

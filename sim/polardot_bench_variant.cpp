@@ -9,7 +9,10 @@
 #include <string>
 #include <vector>
 
+#include "polardot/output_file.hpp"
+#include "polardot/prom_locate.hpp"
 #include "polardot/sim/bench_cases.hpp"
+#include "polardot/tool_cli.hpp"
 #include POLARDOT_VARIANT_HEADER
 #include POLARDOT_VARIANT_ROOT
 
@@ -18,6 +21,7 @@ constexpr polardot::Widths kWidths{12, 12};
 }  // namespace
 
 int main(int argc, char** argv) {
+    polardot::check_standard_output_at_exit("polardot-bench-variant");
     CLI::App app{
         "polardot-bench-variant: the pipelined block (12/12) built as " POLARDOT_VARIANT_NAME
         "\n(the options are listed in bench-variants.txt in the build directory),\n"
@@ -29,10 +33,18 @@ int main(int argc, char** argv) {
     app.add_option("--reps", reps, "repetitions (the median is reported)")
         ->check(CLI::Range(1, 100));
     app.add_option("--seed", seed, "seed of the random vectors");
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::ParseError& e) {
-        return app.exit(e) == 0 ? 0 : 2;
+    std::string prom_dir;
+    polardot::add_prom_dir_option(app, prom_dir);
+    if (const int rc = polardot::parse_command_line(app, argc, argv, "polardot-bench-variant");
+        rc >= 0) {
+        return rc;
+    }
+    try {  // PROM1's table, found and checked before anything runs
+        polardot::set_prom_dir(prom_dir);
+        (void)polardot::prom_table(kWidths);
+    } catch (const std::exception& e) {
+        std::cerr << "polardot-bench-variant: " << e.what() << '\n';
+        return 2;
     }
     using namespace polardot;
     using namespace polardot::sim;

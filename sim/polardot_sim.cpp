@@ -8,11 +8,14 @@
 
 #include "polardot/fig2_cycle_model.hpp"
 #include "polardot/golden.hpp"
+#include "polardot/output_file.hpp"
+#include "polardot/prom_locate.hpp"
 #include "polardot/sim/cli.hpp"
 #include "polardot/sim/fig2_dut.hpp"
 #include "polardot/sim/fig2_models.hpp"
 #include "polardot/sim/stream.hpp"
 #include "polardot/sim/summary.hpp"
+#include "polardot/tool_cli.hpp"
 
 namespace {
 
@@ -21,13 +24,13 @@ constexpr polardot::Widths kWidths{12, 12};
 // One run of a design on a model built for the trace format asked for.
 template <class Design, class Model, class Trace>
 int run(const polardot::sim::SimOptions& o, std::vector<polardot::AngleVector> vectors,
-        polardot::sim::RunOutputs& files) {
+        polardot::sim::RunOutputs& files, const polardot::sim::RunInput& input) {
     using namespace polardot;
     const GoldenModel golden(kWidths);
     typename Design::CycleModel cycle_model(golden);
     sim::BlockDut<Model, Design, Trace> dut(kWidths, o.tracing());
     if (o.tracing()) {
-        dut.harness().open_trace(files.trace_temp(), sim::trace_window(o));
+        dut.harness().open_trace(o.trace_path(), sim::trace_window(o));
     }
     sim::StreamOptions so = sim::stream_options(o);
     files.attach(so, kWidths.cos_w);
@@ -35,13 +38,14 @@ int run(const polardot::sim::SimOptions& o, std::vector<polardot::AngleVector> v
                                         sim::vector_source(o, kWidths, std::move(vectors)), so);
     dut.harness().close_trace();
     files.commit();
-    sim::print_summary(std::cerr, "polardot-sim", Design::kTitle, kWidths, report);
+    sim::print_summary(std::cerr, "polardot-sim", Design::kTitle, kWidths, input, report);
     return report.passed() ? 0 : 1;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+    polardot::check_standard_output_at_exit("polardot-sim");
     CLI::App app{
         "polardot-sim: run angle vectors through a Verilated block (ANGLE_W=12, COS_W=12):\n"
         "the paper's Fig. 2 (--design seq) or the pipelined one (--design pipe),\nand check every "
@@ -51,27 +55,29 @@ int main(int argc, char** argv) {
         "matched,\n1 on a mismatch, 2 on bad input or options."};
     polardot::sim::SimOptions o;
     polardot::sim::add_sim_options(app, o);
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::ParseError& e) {
-        return app.exit(e) == 0 ? 0 : 2;
+    if (const int rc = polardot::parse_command_line(app, argc, argv, "polardot-sim"); rc >= 0) {
+        return rc;
     }
     if (const std::string why = polardot::sim::check_sim_options(o); !why.empty()) {
         std::cerr << "polardot-sim: " << why << '\n';
         return 2;
     }
     try {
-        auto vectors = polardot::sim::gather_vectors(o, kWidths);
+        polardot::sim::RunInput input;
+        auto vectors = polardot::sim::gather_vectors(o, kWidths, "polardot-sim", &input.units);
+        // PROM1's table, found and checked before anything runs.
+        polardot::set_prom_dir(o.prom_dir);
+        input.prom_table = polardot::prom_table(kWidths);
         polardot::sim::RunOutputs files(o);
         using namespace polardot::sim;
         const bool fst = !o.fst.empty();
         if (o.design == "pipe") {
             return fst ? run<PipeDesign, PipeModel_a12_c12_fst, FstTrace>(o, std::move(vectors),
-                                                                          files)
-                       : run<PipeDesign, PipeModel_a12_c12, VcdTrace>(o, std::move(vectors), files);
+                                                                          files, input)
+                       : run<PipeDesign, PipeModel_a12_c12, VcdTrace>(o, std::move(vectors), files, input);
         }
-        return fst ? run<Fig2Design, Fig2Model_a12_c12_fst, FstTrace>(o, std::move(vectors), files)
-                   : run<Fig2Design, Fig2Model_a12_c12, VcdTrace>(o, std::move(vectors), files);
+        return fst ? run<Fig2Design, Fig2Model_a12_c12_fst, FstTrace>(o, std::move(vectors), files, input)
+                   : run<Fig2Design, Fig2Model_a12_c12, VcdTrace>(o, std::move(vectors), files, input);
     } catch (const std::exception& e) {
         std::cerr << "polardot-sim: " << e.what() << '\n';
         return 2;

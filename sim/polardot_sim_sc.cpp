@@ -10,10 +10,13 @@
 
 #include "polardot/fig2_cycle_model.hpp"
 #include "polardot/golden.hpp"
+#include "polardot/output_file.hpp"
+#include "polardot/prom_locate.hpp"
 #include "polardot/sim/cli.hpp"
 #include "polardot/sim/sc_bench.hpp"
 #include "polardot/sim/sc_models.hpp"
 #include "polardot/sim/summary.hpp"
+#include "polardot/tool_cli.hpp"
 
 namespace {
 
@@ -21,7 +24,7 @@ constexpr polardot::Widths kWidths{12, 12};
 
 template <class Design, class Model, class Trace>
 int run(const polardot::sim::SimOptions& o, std::vector<polardot::AngleVector> vectors,
-        polardot::sim::RunOutputs& files) {
+        polardot::sim::RunOutputs& files, const polardot::sim::RunInput& input) {
     using namespace polardot;
     Verilated::traceEverOn(o.tracing());
     const GoldenModel golden(kWidths);
@@ -32,23 +35,25 @@ int run(const polardot::sim::SimOptions& o, std::vector<polardot::AngleVector> v
         "bench", golden, sim::vector_source(o, kWidths, std::move(vectors)), so, &cycle_model);
     sc_core::sc_start(sc_core::SC_ZERO_TIME);  // complete elaboration
     if (o.tracing()) {
-        bench.trace_to(files.trace_temp(), sim::trace_window(o));
+        bench.trace_to(o.trace_path(), sim::trace_window(o));
     }
     const auto t0 = std::chrono::steady_clock::now();
     sc_core::sc_start();
+    bench.check_writes();
     auto report = bench.report();
     report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     bench.close_trace();
     bench.dut.final();
     files.commit();
     sim::print_summary(std::cerr, "polardot-sim-sc", std::string(Design::kTitle) + ", SystemC",
-                       kWidths, report);
+                       kWidths, input, report);
     return report.passed() && bench.done() ? 0 : 1;
 }
 
 }  // namespace
 
 int sc_main(int argc, char** argv) {
+    polardot::check_standard_output_at_exit("polardot-sim-sc");
     // The RTL is Verilated with a 1 ns time precision; SystemC must agree.
     sc_core::sc_set_time_resolution(1, sc_core::SC_NS);
     // Standard output may carry the result CSV: no kernel chatter there (the
@@ -61,29 +66,31 @@ int sc_main(int argc, char** argv) {
         "sc_clock,\nwith a driver and a monitor thread and the same scoreboard."};
     polardot::sim::SimOptions o;
     polardot::sim::add_sim_options(app, o);
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::ParseError& e) {
-        return app.exit(e) == 0 ? 0 : 2;
+    if (const int rc = polardot::parse_command_line(app, argc, argv, "polardot-sim-sc"); rc >= 0) {
+        return rc;
     }
     if (const std::string why = polardot::sim::check_sim_options(o); !why.empty()) {
         std::cerr << "polardot-sim-sc: " << why << '\n';
         return 2;
     }
     try {
-        auto vectors = polardot::sim::gather_vectors(o, kWidths);
+        polardot::sim::RunInput input;
+        auto vectors = polardot::sim::gather_vectors(o, kWidths, "polardot-sim-sc", &input.units);
+        // PROM1's table, found and checked before anything runs.
+        polardot::set_prom_dir(o.prom_dir);
+        input.prom_table = polardot::prom_table(kWidths);
         polardot::sim::RunOutputs files(o);
         using namespace polardot::sim;
         const bool fst = !o.fst.empty();
         if (o.design == "pipe") {
             return fst ? run<PipeDesign, PipeScModel_a12_c12_fst, FstTrace>(o, std::move(vectors),
-                                                                            files)
+                                                                            files, input)
                        : run<PipeDesign, PipeScModel_a12_c12, VcdTrace>(o, std::move(vectors),
-                                                                        files);
+                                                                        files, input);
         }
         return fst ? run<Fig2Design, Fig2ScModel_a12_c12_fst, FstTrace>(o, std::move(vectors),
-                                                                        files)
-                   : run<Fig2Design, Fig2ScModel_a12_c12, VcdTrace>(o, std::move(vectors), files);
+                                                                        files, input)
+                   : run<Fig2Design, Fig2ScModel_a12_c12, VcdTrace>(o, std::move(vectors), files, input);
     } catch (const std::exception& e) {
         std::cerr << "polardot-sim-sc: " << e.what() << '\n';
         return 2;

@@ -25,10 +25,12 @@
 #include <vector>
 
 #include "polardot/output_file.hpp"
+#include "polardot/prom_locate.hpp"
 #include "polardot/sim/bench_loops.hpp"
 #include "polardot/sim/exhaustive.hpp"
 #include "polardot/sim/fig2_models.hpp"
 #include "polardot/sim/scoreboard.hpp"
+#include "polardot/tool_cli.hpp"
 
 namespace {
 
@@ -286,6 +288,7 @@ int run_shard(const VerifyOptions& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    polardot::check_standard_output_at_exit("polardot-verify");
     CLI::App app{
         "polardot-verify: the pipelined block against the golden model on every distinct input:\n"
         "all 2^(3*ANGLE_W) (alpha_n, alpha_l, beta_n - beta_l), after a test of SUM3 on every\n"
@@ -316,11 +319,13 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(1U, 1U << 24));
     app.add_option("--inject-fault", o.inject_fault,
                    "self-test: expect a wrong result for the first vector of this unit");
+    std::string prom_dir;
+    polardot::add_prom_dir_option(app, prom_dir);
+    if (const int rc = polardot::parse_command_line(app, argc, argv, "polardot-verify"); rc >= 0) {
+        return rc;
+    }
     try {
-        app.parse(argc, argv);
         o.shard = parse_shard(shard);
-    } catch (const CLI::ParseError& e) {
-        return app.exit(e) == 0 ? 0 : 2;
     } catch (const std::exception& e) {
         std::cerr << "polardot-verify: " << e.what() << '\n';
         return 2;
@@ -348,6 +353,9 @@ int main(int argc, char** argv) {
             json.commit();
             return s.passed() ? 0 : (s.mismatches || (s.sum3 && !s.sum3->passed(o.widths))) ? 1 : 3;
         }
+        // PROM1's table, found and checked before anything runs.
+        polardot::set_prom_dir(prom_dir);
+        (void)polardot::prom_table(o.widths);
         if (o.widths == Widths{8, 8}) return run_shard<PipeModel_a8_c8>(o);
         if (o.widths == Widths{10, 14}) return run_shard<PipeModel_a10_c14>(o);
         return run_shard<PipeModel_a12_c12>(o);

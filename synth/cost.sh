@@ -79,7 +79,7 @@ cos_w=12
 rtl="$root/rtl"
 prom="$rtl/prom/polardot_cos_a${angle_w}_c${cos_w}.hex"
 harness="$root/synth/cost_harness.v"
-shared=(polardot_rom polardot_cos polardot_pipereg polardot_mul polardot_combine
+shared=(polardot_check polardot_rom polardot_cos polardot_pipereg polardot_mul polardot_combine
         polardot_combine_kim polardot_combine_ikedo polardot_combine_pts
         polardot_combine_cart polardot_lookups polardot_outstage)
 

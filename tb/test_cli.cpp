@@ -11,11 +11,20 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
 
 #include "polardot/golden.hpp"
+#include "polardot/prom_hex.hpp"
+#include "polardot/prom_locate.hpp"
+#include "polardot/sim/cli.hpp"
+#include "polardot/sim/fig2_dut.hpp"
+#include "polardot/sim/fig2_models.hpp"
 #include "polardot/sim/scoreboard.hpp"
 #include "polardot/sim/stimulus.hpp"
 #include "polardot/sim/vector_io.hpp"
+#include "polardot/tool_cli.hpp"
 #include "tb_common.hpp"
 
 using namespace polardot;
@@ -270,4 +279,309 @@ TEST_CASE("polardot-sim: --design seq and --design pipe write the same CSV") {
     REQUIRE(read_file(a).size() > std::size_t{4000} * 10);
     CHECK(read_file(a) == read_file(b));
     CHECK(run(t, "--design fast --random 3").status == 2);
+}
+
+// ---------------------------------------------------------------- no silent wrong answer
+
+namespace {
+
+// Every tool, with an option it has and a misspelling of it.
+struct ToolCase {
+    const char* name;
+    const char* exe;
+    const char* args;   // what the user typed
+    const char* typo;   // the option misspelt in it
+    const char* right;  // the option meant
+};
+const ToolCase kTools[] = {
+    {"polardot-sim", POLARDOT_SIM_EXE, "--unit deg --input my.csv", "--unit", "--units"},
+    {"polardot-sim-sc", POLARDOT_SIM_SC_EXE, "--sede 3 --random 5", "--sede", "--seed"},
+    {"polardot-prom", POLARDOT_PROM_EXE, "--angle-width 12 -o -", "--angle-width", "--angle-w"},
+    {"polardot-accuracy", POLARDOT_ACCURACY_EXE, "--exhaustve", "--exhaustve", "--exhaustive"},
+    {"polardot-render", POLARDOT_RENDER_EXE, "--sise 64", "--sise", "--size"},
+    {"polardot-bench", POLARDOT_BENCH_EXE, "--vector 10", "--vector", "--vectors"},
+    {"polardot-verify", POLARDOT_VERIFY_EXE, "--out x --shards 1/2", "--shards", "--shard"},
+};
+
+std::string cmake_project_version() {
+    const std::string cmake = read_file(std::string(POLARDOT_SOURCE_DIR) + "/CMakeLists.txt");
+    const std::string key = "project(polardot VERSION ";
+    const auto at = cmake.find(key);
+    if (at == std::string::npos) return "?";
+    const auto from = at + key.size();
+    return cmake.substr(from, cmake.find(' ', from) - from);
+}
+
+// A copy of an executable in a directory of its own, as after moving a
+// build: no prom/ beside it.
+std::string copy_exe(const TempDir& t, const char* exe, const std::string& name) {
+    std::system(("mkdir -p '" + t.path("bin") + "'").c_str());
+    const std::string to = t.path("bin/" + name);
+    std::system(("cp '" + std::string(exe) + "' '" + to + "'").c_str());
+    return to;
+}
+
+std::string real_path(const std::string& p) {
+    char* r = ::realpath(p.c_str(), nullptr);
+    std::string s = r ? r : p;
+    std::free(r);
+    return s;
+}
+
+}  // namespace
+
+TEST_CASE("every tool: --version prints the one project version") {
+    TempDir t;
+    REQUIRE(std::string(POLARDOT_PROJECT_VERSION) == cmake_project_version());
+    for (const ToolCase& tool : kTools) {
+        CAPTURE(tool.name);
+        const Run r = run(t, "--version", "", tool.exe);
+        CHECK(r.status == 0);
+        CHECK(r.out == std::string(tool.name) + " " + POLARDOT_PROJECT_VERSION + "\n");
+        CHECK(run(t, "--help", "", tool.exe).out.find("--version") != std::string::npos);
+    }
+    // The bench variants are built by `make bench` only; check one if present.
+    const std::string variant = std::string(POLARDOT_BUILD_DIR) + "/polardot-bench-variant-project";
+    if (exists(variant)) {
+        CHECK(run(t, "--version", "", variant.c_str()).out ==
+              std::string("polardot-bench-variant ") + POLARDOT_PROJECT_VERSION + "\n");
+    }
+}
+
+TEST_CASE("every tool: an unknown option is named, with the nearest valid one") {
+    TempDir t;
+    for (const ToolCase& tool : kTools) {
+        CAPTURE(tool.name);
+        const Run r = run(t, tool.args, "", tool.exe);
+        CHECK(r.status == 2);
+        // (polardot-sim-sc: after the SystemC banner)
+        CHECK(r.err.find(std::string(tool.name) + ": unknown option " + tool.typo +
+                         "; did you mean " + tool.right + "?\n") != std::string::npos);
+        CHECK(r.err.find("required") == std::string::npos);
+    }
+    Run r = run(t, "--random 5 --frobnicate");
+    CHECK(r.status == 2);
+    CHECK(r.err == "polardot-sim: unknown option --frobnicate (--help lists the options)\n");
+    r = run(t, "--random 5 --stall 0.2");
+    CHECK(r.err ==
+          "polardot-sim: unknown option --stall; did you mean --stall-in or --stall-out?\n");
+}
+
+TEST_CASE("unknown_option_message: values, short options, = and -- are not options") {
+    CLI::App app{"t"};
+    sim::SimOptions o;
+    sim::add_sim_options(app, o);
+    auto msg = [&](std::vector<const char*> args) {
+        args.insert(args.begin(), "polardot-sim");
+        return unknown_option_message(app, static_cast<int>(args.size()), args.data());
+    };
+    CHECK(msg({"--units", "deg", "-", "--seed", "-1", "--stall-in=0.5", "-r", "10", "-r10"}) == "");
+    CHECK(msg({"--random", "3", "--", "--unit"}) == "");  // after --: positional
+    CHECK(msg({"--unit=deg"}) == "unknown option --unit; did you mean --units?");
+    CHECK(msg({"--corner"}) == "unknown option --corner; did you mean --corners?");
+    CHECK(msg({"--output-file", "x"}) == "unknown option --output-file; did you mean --output?");
+    CHECK(msg({"--sede", "4"}) == "unknown option --sede; did you mean --seed?");
+    CHECK(msg({"-q"}) == "unknown option -q");
+    CHECK(msg({"-10.5e3", "-.5"}) == "");  // numbers are values
+}
+
+TEST_CASE("polardot-sim: the summary states the unit it read and the PROM table") {
+    TempDir t;
+    const std::string deg = t.write("deg.csv", "90,0,45,0\n");
+    Run r = run(t, "--units deg '" + deg + "'");
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    CHECK(r.err.find("polardot-sim: design seq (Fig. 2, one PROM), ANGLE_W=12 COS_W=12\n") !=
+          std::string::npos);
+    CHECK(r.err.find("\n  input units         deg (--units deg)\n") != std::string::npos);
+    const std::string table =
+        real_path(std::string(POLARDOT_BUILD_DIR) + "/prom/polardot_cos_a12_c12.hex");
+    CHECK(r.err.find("\n  PROM table          " + table + "\n") != std::string::npos);
+    CHECK(r.err.find("PASS: 1 results, 0 mismatches") != std::string::npos);
+
+    const std::string header =
+        t.write("h.csv", "alpha_n_deg,beta_n_deg,alpha_l_deg,beta_l_deg\n90,0,45,0\n");
+    r = run(t, "'" + header + "' -o -");
+    REQUIRE(r.status == 0);
+    CHECK(r.err.find("  input units         deg (the header of " + header + ")\n") !=
+          std::string::npos);
+    CHECK(r.out == "alpha_n,beta_n,alpha_l,beta_l,dot_code,dot\n1024,0,512,0,2896,0.70703125\n");
+
+    r = run(t, "'" + deg + "'");
+    CHECK(
+        r.err.find("  input units         code (the default: no --units, no unit in a header)\n") !=
+        std::string::npos);
+    r = run(t, "--random 3", "", POLARDOT_SIM_SC_EXE);
+    CHECK(r.err.find("  input units         code (generated vectors: --corners, --random)\n") !=
+          std::string::npos);
+    CHECK(r.err.find("  PROM table          " + table + "\n") != std::string::npos);
+}
+
+TEST_CASE("polardot-sim: a units header that disagrees with --units is an error") {
+    TempDir t;
+    const std::string in =
+        t.write("in.csv", "alpha_n_deg,beta_n_deg,alpha_l_deg,beta_l_deg\n90,0,45,0\n");
+    for (const char* exe : {POLARDOT_SIM_EXE, POLARDOT_SIM_SC_EXE}) {
+        CAPTURE(exe);
+        const Run r = run(t, "--units code '" + in + "'", "", exe);
+        CHECK(r.status == 2);
+        CHECK(r.err.find(in +
+                         ":1: the header declares units deg (alpha_n_deg,...) but --units code "
+                         "was given; drop --units or make them agree") != std::string::npos);
+        CHECK(r.err.find("PASS") == std::string::npos);
+        CHECK(run(t, "--units deg '" + in + "'", "", exe).status == 0);
+    }
+}
+
+TEST_CASE("polardot-sim: degrees read as codes draw a warning, and a bad code names --units") {
+    TempDir t;
+    std::string rows;
+    for (int i = 0; i < 12; ++i) rows += std::to_string(i * 30) + ",0,45,90\n";
+    const std::string in = t.write("my.csv", rows);
+    Run r = run(t, "'" + in + "'");
+    CHECK(r.status == 0);  // valid codes: a warning, not an error
+    CHECK(
+        r.err.find("polardot-sim: warning: " + in +
+                   ": all 12 vectors lie in 0..360; if these are degrees, run with --units deg") !=
+        std::string::npos);
+    r = run(t, "--units code '" + in + "'");
+    CHECK(r.err.find("warning") == std::string::npos);
+    r = run(t, "--units deg '" + in + "'");
+    CHECK(r.err.find("warning") == std::string::npos);
+
+    const std::string neg = t.write("neg.csv", "-40,0,0,0\n");
+    r = run(t, "'" + neg + "'");
+    CHECK(r.status == 2);
+    CHECK(r.err == "polardot-sim: " + neg +
+                       ":1: field 1 (alpha_n): '-40' is negative; codes are in [0, 4095] (read as "
+                       "an angle code; for degrees or radians give --units deg or --units rad)\n");
+}
+
+TEST_CASE("polardot-sim: a moved executable finds no PROM table: a clear error, no simulation") {
+    TempDir t;
+    const std::string build_prom = std::string(POLARDOT_BUILD_DIR) + "/prom";
+    ::unsetenv("POLARDOT_PROM_DIR");
+    for (const auto& [name, exe] :
+         {std::pair<std::string, const char*>{"polardot-sim", POLARDOT_SIM_EXE},
+          {"polardot-sim-sc", POLARDOT_SIM_SC_EXE}}) {
+        CAPTURE(name);
+        const std::string moved = copy_exe(t, exe, name);
+        const std::string bin = real_path(t.path("bin"));
+        Run r = run(t, "--random 10", "", moved.c_str());
+        CHECK(r.status == 2);
+        CHECK(r.err.find(name +
+                         ": cannot find the PROM table polardot_cos_a12_c12.hex (for "
+                         "ANGLE_W=12 COS_W=12); looked in " +
+                         bin + "/prom/polardot_cos_a12_c12.hex, " + bin +
+                         "/../share/polardot/prom/polardot_cos_a12_c12.hex ($POLARDOT_PROM_DIR "
+                         "not set); give --prom-dir DIR or set POLARDOT_PROM_DIR; run `make "
+                         "prom`") != std::string::npos);
+        CHECK(r.err.find("PASS") == std::string::npos);
+        CHECK(r.err.find("FAIL") == std::string::npos);
+        CHECK(r.err.find("readmem") == std::string::npos);
+
+        r = run(t, "--random 10 --prom-dir '" + build_prom + "'", "", moved.c_str());
+        CHECK(r.status == 0);
+        CHECK(r.err.find("PASS: 10 results, 0 mismatches") != std::string::npos);
+        ::setenv("POLARDOT_PROM_DIR", build_prom.c_str(), 1);
+        r = run(t, "--random 10", "", moved.c_str());
+        ::unsetenv("POLARDOT_PROM_DIR");
+        CHECK(r.status == 0);
+        CHECK(r.err.find("PASS: 10 results, 0 mismatches") != std::string::npos);
+        r = run(t, "--random 10 --prom-dir '" + t.path("nowhere") + "'", "", moved.c_str());
+        CHECK(r.status == 2);
+        CHECK(r.err.find(name + ": --prom-dir " + t.path("nowhere") +
+                         " has no PROM table polardot_cos_a12_c12.hex") != std::string::npos);
+    }
+}
+
+TEST_CASE("polardot-sim: a truncated or wrong-width PROM table is refused before simulation") {
+    TempDir t;
+    const std::string moved = copy_exe(t, POLARDOT_SIM_EXE, "polardot-sim");
+    std::system(("mkdir -p '" + t.path("bin/prom") + "' '" + t.path("other") + "'").c_str());
+    const std::string good = prom_hex_text(Widths{12, 12});
+    // Beside the executable: truncated.
+    const std::string beside =
+        t.write("bin/prom/polardot_cos_a12_c12.hex", good.substr(0, good.size() - 4 * 100));
+    Run r = run(t, "--random 10", "", moved.c_str());
+    CHECK(r.status == 2);
+    CHECK(r.err == "polardot-sim: PROM table " + beside +
+                       ": has 924 words, a table for ANGLE_W=12 COS_W=12 has 1024 (truncated?); "
+                       "run `make prom` to regenerate rtl/prom/*.hex and rebuild (the build copies "
+                       "them to build/prom/)\n");
+    // Through --prom-dir: the 8/8 table under the 12/12 name.
+    const std::string other =
+        t.write("other/polardot_cos_a12_c12.hex", prom_hex_text(Widths{8, 8}));
+    r = run(t, "--random 10 --prom-dir '" + t.path("other") + "'", "", moved.c_str());
+    CHECK(r.status == 2);
+    CHECK(r.err.find("polardot-sim: PROM table " + other +
+                     ": line 2: word 'ff' has 2 hex digits, expected 3 for COS_W=12") !=
+          std::string::npos);
+    CHECK(r.err.find("PASS") == std::string::npos);
+    // A good table beside the executable: found without any option.
+    t.write("bin/prom/polardot_cos_a12_c12.hex", good);
+    r = run(t, "--random 10", "", moved.c_str());
+    CHECK(r.status == 0);
+    CHECK(r.err.find("  PROM table          " + real_path(beside) + "\n") != std::string::npos);
+}
+
+TEST_CASE("render, verify, bench: --prom-dir is checked before anything runs") {
+    TempDir t;
+    const std::string nowhere = t.path("nowhere");
+    for (const auto& [name, exe, args] :
+         {std::tuple<std::string, const char*, std::string>{
+              "polardot-render", POLARDOT_RENDER_EXE, "--size 8 -o '" + t.path("x.png") + "'"},
+          {"polardot-verify", POLARDOT_VERIFY_EXE, "--out '" + t.path("v") + "'"},
+          {"polardot-bench", POLARDOT_BENCH_EXE, "--vectors 10 --reps 1"}}) {
+        CAPTURE(name);
+        const Run r = run(t, args + " --prom-dir '" + nowhere + "'", "", exe);
+        CHECK(r.status == 2);
+        CHECK(r.err.find(name + ": --prom-dir " + nowhere +
+                         " has no PROM table polardot_cos_a12_c12.hex") != std::string::npos);
+        CHECK(run(t, "--help", "", exe).out.find("POLARDOT_PROM_DIR") != std::string::npos);
+    }
+    CHECK_FALSE(exists(t.path("x.png")));
+}
+
+namespace {
+// One vector through a bare Harness of the Fig. 2 block, loaded with the
+// table at prom_file: its dot_o.
+std::int32_t one_dot(const std::string& prom_file, const AngleVector& v) {
+    sim::Harness<sim::Fig2Model_a12_c12> h(false, prom_file);
+    auto& top = h.top();
+    top.rst_ni = 0;
+    top.in_valid_i = 0;
+    top.out_ready_i = 1;
+    h.tick();
+    top.rst_ni = 1;
+    top.in_valid_i = 1;
+    top.alpha_n_i = v.alpha_n;
+    top.beta_n_i = v.beta_n;
+    top.alpha_l_i = v.alpha_l;
+    top.beta_l_i = v.beta_l;
+    for (int clock = 0; clock < 20; ++clock) {
+        h.eval();
+        const bool taken = top.in_ready_o != 0;
+        h.tick_settled();
+        if (taken) top.in_valid_i = 0;
+        if (top.out_valid_o) return sim::sign_extend(top.dot_o, 14);
+    }
+    return 99999;
+}
+}  // namespace
+
+TEST_CASE("Harness: the model loads the table given as +polardot_prom=, not the built-in path") {
+    TempDir t;
+    const Widths w{12, 12};
+    const AngleVector v{100, 200, 300, 400};
+    const std::int32_t expected = GoldenModel(w).dot(v);
+    REQUIRE(expected != 0);
+    // The located table (build/prom/, beside this test) gives the golden result...
+    const std::string located = prom_table(w);
+    CHECK(located == real_path(std::string(POLARDOT_BUILD_DIR) + "/prom/polardot_cos_a12_c12.hex"));
+    CHECK(one_dot(located, v) == expected);
+    // ...and a table of zeros, passed the same way, gives 0: the plusarg is what is read.
+    std::string zeros = "// zeros\n";
+    for (std::uint32_t r = 0; r < w.quarter(); ++r) zeros += "000\n";
+    CHECK(one_dot(t.write("zeros.hex", zeros), v) == 0);
 }

@@ -18,6 +18,7 @@
 #include "polardot/sim/stream.hpp"
 #include "polardot/sim/study_models.hpp"
 #include "polardot/study_cycle_model.hpp"
+#include "reset_contract.hpp"
 #include "stream_checks.hpp"
 #include "tb_common.hpp"
 
@@ -300,6 +301,26 @@ TEMPLATE_TEST_CASE("study block: bursty gaps and back-pressure, and a reset mid-
         const auto r = b.run(random_source(w, 2000, seed + at), opt);
         tb::require_clean(r);
         REQUIRE(r.dropped_by_reset > 0);
+    }
+}
+
+TEMPLATE_TEST_CASE(
+    "study block: in reset, in_ready_o and out_valid_o low with in_valid_i high, "
+    "nothing offered then comes out",
+    "[study][rtl][reset]", POLARDOT_STUDY_12) {
+    for (const bool traffic : {false, true}) {
+        for (const int clocks : {1, 5}) {
+            INFO((traffic ? "results in flight" : "idle") << ", reset " << clocks << " clocks");
+            StudyBench<TestType> b;
+            if constexpr (TestType::kCartesian) {
+                tb::check_reset_contract(b.dut, b.model, TestType::widths, traffic, clocks,
+                                         nullptr);
+            } else {
+                tb::check_reset_contract(
+                    b.dut, b.model, TestType::widths, traffic, clocks,
+                    [&](bool out_ready) { return b.cycle->in_ready(out_ready, false); });
+            }
+        }
     }
 }
 

@@ -39,6 +39,9 @@ std::string ten_megabyte_line() {
 }
 
 const std::string kGood = "1,2,3,4\n5,6,7,8\n";
+// How every message about a bad code ends (sim/src/vector_io.cpp).
+const std::string kCodeHint =
+    " (read as an angle code; for degrees or radians give --units deg or --units rad)";
 
 std::vector<Case> cases() {
     const std::string bad_table = "// not the table\nfff\n";
@@ -91,28 +94,32 @@ std::vector<Case> cases() {
          "in.csv -o out.csv",
          "",
          2,
-         "polardot-sim: in.csv:1: field 3 (alpha_l): 'abc' is not a decimal integer code"},
+         "polardot-sim: in.csv:1: field 3 (alpha_l): 'abc' is not a decimal integer code" +
+             kCodeHint},
         {"hex where decimal is expected",
          Tool::sim,
          {{"in.csv", "0x10,2,3,4\n"}},
          "in.csv -o out.csv",
          "",
          2,
-         "polardot-sim: in.csv:1: field 1 (alpha_n): '0x10' is not a decimal integer code"},
+         "polardot-sim: in.csv:1: field 1 (alpha_n): '0x10' is not a decimal integer code" +
+             kCodeHint},
         {"a real number as a code",
          Tool::sim,
          {{"in.csv", "1,2.5,3,4\n"}},
          "in.csv -o out.csv",
          "",
          2,
-         "polardot-sim: in.csv:1: field 2 (beta_n): '2.5' is not a decimal integer code"},
+         "polardot-sim: in.csv:1: field 2 (beta_n): '2.5' is not a decimal integer code" +
+             kCodeHint},
         {"two numbers in one field",
          Tool::sim,
          {{"in.csv", "1 2,3,4,5\n"}},
          "in.csv -o out.csv",
          "",
          2,
-         "polardot-sim: in.csv:1: field 1 (alpha_n): '1 2' is not a decimal integer code"},
+         "polardot-sim: in.csv:1: field 1 (alpha_n): '1 2' is not a decimal integer code" +
+             kCodeHint},
         {"NaN in degrees",
          Tool::sim,
          {{"in.csv", "nan,0,0,0\n"}},
@@ -148,14 +155,16 @@ std::vector<Case> cases() {
          "in.csv -o out.csv",
          "",
          2,
-         "polardot-sim: in.csv:1: field 4 (beta_l): '-1' is negative; codes are in [0, 4095]"},
+         "polardot-sim: in.csv:1: field 4 (beta_l): '-1' is negative; codes are in [0, 4095]" +
+             kCodeHint},
         {"code too large",
          Tool::sim,
          {{"in.csv", "4096,2,3,4\n"}},
          "in.csv -o out.csv",
          "",
          2,
-         "polardot-sim: in.csv:1: field 1 (alpha_n): code '4096' is out of range [0, 4095]"},
+         "polardot-sim: in.csv:1: field 1 (alpha_n): code '4096' is out of range [0, 4095]" +
+             kCodeHint},
         {"a 30-digit code",
          Tool::sim,
          {{"in.csv", "123456789012345678901234567890,0,0,0\n"}},
@@ -163,7 +172,8 @@ std::vector<Case> cases() {
          "",
          2,
          "polardot-sim: in.csv:1: field 1 (alpha_n): code '123456789012345678901234567890' is out "
-         "of range [0, 4095]"},
+         "of range [0, 4095]" +
+             kCodeHint},
         {"a 10 MB line",
          Tool::sim,
          {{"in.csv", ten_megabyte_line()}},
@@ -172,14 +182,16 @@ std::vector<Case> cases() {
          2,
          "polardot-sim: in.csv:1: field 1 (alpha_n): code "
          "'7777777777777777777777777777777777777777...' "
-         "(10485760 characters) is out of range [0, 4095]"},
+         "(10485760 characters) is out of range [0, 4095]" +
+             kCodeHint},
         {"a NUL byte in a field",
          Tool::sim,
          {{"in.csv", std::string("1,2\0,3,4\n", 9)}},
          "in.csv -o out.csv",
          "",
          2,
-         "polardot-sim: in.csv:1: field 2 (beta_n): '2\\x00' is not a decimal integer code"},
+         "polardot-sim: in.csv:1: field 2 (beta_n): '2\\x00' is not a decimal integer code" +
+             kCodeHint},
         {"CRLF line ends (accepted)",
          Tool::sim,
          {{"in.csv", "1,2,3,4\r\n5,6,7,8\r\n"}},

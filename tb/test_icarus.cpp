@@ -1,7 +1,8 @@
 // Icarus Verilog as a second simulator: the Verilog testbench
 // tb/icarus/tb_polardot.v drives each design (same RTL files, untouched)
 // with gaps and back-pressure; every result must equal the golden model,
-// and no output may be X or Z after reset.
+// no output may be X or Z after reset, and during reset the blocks take
+// nothing and offer nothing.
 #include <catch2/catch.hpp>
 
 #include <sys/wait.h>
@@ -31,8 +32,9 @@ struct Run {
 };
 
 // Compile the testbench for one design and run it on the vectors.
+// extra: more vvp plusargs (e.g. "+reset_clocks=5 +poison=...").
 Run run_icarus(int design, const std::vector<AngleVector>& vectors, std::uint64_t seed,
-               int stall_in, int stall_out) {
+               int stall_in, int stall_out, const std::string& extra = "") {
     char tmpl[] = "/tmp/polardot-icarus-XXXXXX";
     const std::string dir = ::mkdtemp(tmpl);
     const std::string rtl = POLARDOT_RTL_DIR;
@@ -51,10 +53,10 @@ Run run_icarus(int design, const std::vector<AngleVector>& vectors, std::uint64_
     const std::string compile =
         std::string(POLARDOT_IVERILOG) + " -g2005 -o '" + dir +
         "/tb.vvp' -Ptb_polardot.DESIGN=" + std::to_string(design) + " '-Ptb_polardot.PROM_FILE=\"" +
-        rtl + "/prom/polardot_cos_a12_c12.hex\"' " + rtl + "/polardot_rom.v " + rtl +
-        "/polardot_cos.v " + rtl + "/polardot_pipereg.v " + rtl + "/polardot_mul.v " + rtl +
-        "/polardot_combine.v " + rtl + "/polardot_fig2.v " + rtl + "/polardot_pipe.v " + rtl +
-        "/polardot_lookups.v " + rtl + "/polardot_outstage.v " + rtl +
+        rtl + "/prom/polardot_cos_a12_c12.hex\"' " + rtl + "/polardot_check.v " + rtl +
+        "/polardot_rom.v " + rtl + "/polardot_cos.v " + rtl + "/polardot_pipereg.v " + rtl +
+        "/polardot_mul.v " + rtl + "/polardot_combine.v " + rtl + "/polardot_fig2.v " + rtl +
+        "/polardot_pipe.v " + rtl + "/polardot_lookups.v " + rtl + "/polardot_outstage.v " + rtl +
         "/polardot_combine_kim.v " + rtl + "/polardot_combine_ikedo.v " + rtl +
         "/polardot_combine_pts.v " + rtl + "/polardot_kim.v " + rtl + "/polardot_ikedo.v " + rtl +
         "/polardot_pts.v " + rtl + "/polardot_paper.v " + rtl + "/polardot_paper_fast.v " +
@@ -69,7 +71,7 @@ Run run_icarus(int design, const std::vector<AngleVector>& vectors, std::uint64_
         std::string(POLARDOT_VVP) + " -n '" + dir + "/tb.vvp' +vectors=" + dir +
         "/vectors.hex +results=" + dir + "/results.txt +n=" + std::to_string(vectors.size()) +
         " +seed=" + std::to_string(seed) + " +stall_in=" + std::to_string(stall_in) +
-        " +stall_out=" + std::to_string(stall_out) + " > '" + dir + "/run.log' 2>&1";
+        " +stall_out=" + std::to_string(stall_out) + " " + extra + " > '" + dir + "/run.log' 2>&1";
     tb::run_shell(simulate);
     r.log = tb::read_file(dir + "/run.log");
     std::ifstream res(dir + "/results.txt");
@@ -96,13 +98,15 @@ void check_design(int design, const Model& golden, std::uint64_t random_vectors,
         const Run r = run_icarus(design, vectors, seed, 20, 35);
         INFO(r.log);
         const std::regex summary(
-            R"(tb_polardot: design \d+, (\d+) vectors, (\d+) results, (\d+) clocks, (\d+) x/z, (\d+) hold errors)");
+            R"(tb_polardot: design \d+, (\d+) vectors, (\d+) results, (\d+) clocks, (\d+) x/z, (\d+) hold errors, (\d+) of (\d+) reset clocks ready or valid)");
         std::smatch m;
         REQUIRE(std::regex_search(r.log, m, summary));
         CHECK(std::stoul(m[1]) == vectors.size());
         CHECK(std::stoul(m[2]) == vectors.size());
         CHECK(std::stoul(m[4]) == 0);  // no X or Z on any output after reset
         CHECK(std::stoul(m[5]) == 0);  // a stalled output held still
+        CHECK(std::stoul(m[6]) == 0);  // in_ready and out_valid low in reset
+        CHECK(std::stoul(m[7]) == 2);  // the reset lasted the default two edges
         REQUIRE(r.results.size() == vectors.size());
         std::size_t mismatches = 0;
         for (std::size_t i = 0; i < vectors.size(); ++i) {
@@ -135,13 +139,58 @@ TEST_CASE("Icarus: the cost study's polar blocks agree with their models under s
         Formula formula;
         double clocks_per_result;
     };
-    for (const Study s : {Study{2, Formula::kim, 1}, Study{3, Formula::kim, 5},
-                          Study{4, Formula::ikedo, 1}, Study{5, Formula::ikedo, 4},
-                          Study{6, Formula::product_to_sum, 1}, Study{7, Formula::product_to_sum, 3},
-                          Study{8, Formula::paper, 1}, Study{9, Formula::paper, 3},
-                          Study{10, Formula::paper, 1}}) {
+    for (const Study s :
+         {Study{2, Formula::kim, 1}, Study{3, Formula::kim, 5}, Study{4, Formula::ikedo, 1},
+          Study{5, Formula::ikedo, 4}, Study{6, Formula::product_to_sum, 1},
+          Study{7, Formula::product_to_sum, 3}, Study{8, Formula::paper, 1},
+          Study{9, Formula::paper, 3}, Study{10, Formula::paper, 1}}) {
         SECTION("design " + std::to_string(s.design) + " (" + formula_name(s.formula) + ")") {
             check_design(s.design, FormulaModel(s.formula, w), 20000, s.clocks_per_result);
+        }
+    }
+}
+
+TEST_CASE(
+    "Icarus: every block takes nothing and offers nothing in reset, and a vector offered then "
+    "never comes out") {
+    // rst_n low for 5 edges with in_valid high on a vector whose result differs
+    // from every real one's first result; the source drops it when reset ends.
+    const Widths w{12, 12};
+    const std::uint64_t seed = tb::test_seed(77);
+    const std::vector<AngleVector> vectors = sim::random_vectors(w, 200, seed);
+    struct Block {
+        int design;
+        Formula formula;
+    };
+    for (const Block b :
+         {Block{0, Formula::paper}, Block{1, Formula::paper}, Block{2, Formula::kim},
+          Block{3, Formula::kim}, Block{4, Formula::ikedo}, Block{5, Formula::ikedo},
+          Block{6, Formula::product_to_sum}, Block{7, Formula::product_to_sum},
+          Block{8, Formula::paper}, Block{9, Formula::paper}, Block{10, Formula::paper}}) {
+        SECTION("design " + std::to_string(b.design)) {
+            const FormulaModel model(b.formula, w);
+            const AngleVector poison{1024, 0, 0, 0};  // 90 deg elevation: N.L = 0
+            REQUIRE(model.dot(poison) != model.dot(vectors.front()));
+            char hex[32];
+            std::snprintf(hex, sizeof hex, "%03x%03x%03x%03x", poison.alpha_n, poison.beta_n,
+                          poison.alpha_l, poison.beta_l);
+            const Run r = run_icarus(b.design, vectors, seed, 10, 20,
+                                     std::string("+reset_clocks=5 +poison=") + hex);
+            INFO(r.log);
+            const std::regex summary(
+                R"(tb_polardot: design \d+, (\d+) vectors, (\d+) results, \d+ clocks, (\d+) x/z, \d+ hold errors, (\d+) of (\d+) reset clocks ready or valid)");
+            std::smatch m;
+            REQUIRE(std::regex_search(r.log, m, summary));
+            CHECK(std::stoul(m[4]) == 0);  // in_ready and out_valid 0 on every reset clock
+            CHECK(std::stoul(m[5]) == 5);
+            CHECK(std::stoul(m[3]) == 0);
+            // Exactly the real vectors' results, in order: the poison never appears.
+            REQUIRE(r.results.size() == vectors.size());
+            std::size_t mismatches = 0;
+            for (std::size_t i = 0; i < vectors.size(); ++i) {
+                if (r.results[i] != model.dot(vectors[i])) ++mismatches;
+            }
+            CHECK(mismatches == 0);
         }
     }
 }

@@ -12,6 +12,7 @@
 #include "polardot/sim/fig2_models.hpp"
 #include "polardot/sim/stimulus.hpp"
 #include "polardot/sim/stream.hpp"
+#include "reset_contract.hpp"
 #include "stream_checks.hpp"
 #include "tb_common.hpp"
 
@@ -46,9 +47,6 @@ struct Bench {
         return run_stream(dut, &model, golden, std::move(source), opt);
     }
 };
-
-
-
 
 }  // namespace
 
@@ -155,6 +153,21 @@ TEMPLATE_TEST_CASE("a reset in the middle of a stream leaves no stale result", "
             tb::require_clean(r);
             REQUIRE(r.dropped_by_reset > 0);  // something was in flight and is gone
             REQUIRE(r.vectors - r.dropped_by_reset == r.results);
+        }
+    }
+}
+
+TEMPLATE_TEST_CASE(
+    "in reset: in_ready_o and out_valid_o low with in_valid_i high, nothing offered "
+    "then comes out",
+    "[reset]", Seq12, Seq8, Seq10x14, Pipe12, Pipe8, Pipe10x14) {
+    for (const bool traffic : {false, true}) {
+        for (const int clocks : {1, 5}) {
+            INFO((traffic ? "results in flight" : "idle") << ", reset " << clocks << " clocks");
+            Bench<TestType> b;
+            tb::check_reset_contract(
+                b.dut, b.golden, TestType::widths, traffic, clocks,
+                [&](bool out_ready) { return b.model.in_ready(out_ready, false); });
         }
     }
 }

@@ -22,8 +22,8 @@ Enables enables(const PipeRegisters& q, bool out_ready) {
 }
 }  // namespace
 
-bool PipeCycleModel::in_ready(bool out_ready) const {
-    return enables(regs_, out_ready).en1;
+bool PipeCycleModel::in_ready(bool out_ready, bool rst_n) const {
+    return rst_n && enables(regs_, out_ready).en1;
 }
 
 void PipeCycleModel::step(const BlockInputs& in) {

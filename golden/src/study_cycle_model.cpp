@@ -60,7 +60,8 @@ std::uint32_t StudyCycleModel::address(std::uint64_t held, int k) const {
     return formula_.lookup_angles(v)[static_cast<std::size_t>(k)];
 }
 
-bool StudyCycleModel::in_ready(bool out_ready) const {
+bool StudyCycleModel::in_ready(bool out_ready, bool rst_n) const {
+    if (!rst_n) return false;
     const bool tk = take(out_ready);
     if (!one_prom_) {
         const bool en3 = !regs_.valid3 || tk;

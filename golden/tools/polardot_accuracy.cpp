@@ -11,6 +11,8 @@
 #include <vector>
 
 #include "polardot/accuracy.hpp"
+#include "polardot/output_file.hpp"
+#include "polardot/tool_cli.hpp"
 #include "polardot/widths.hpp"
 
 namespace {
@@ -19,13 +21,14 @@ void print(const std::string& formula, const char* what, const polardot::Widths&
     std::printf(
         "%-6s %-11s ANGLE_W=%-2d COS_W=%-2d vectors %-12llu worst %.4f LSB at %u,%u,%u,%u  "
         "rms %.4f LSB  (%.1f s)\n",
-        formula.c_str(), what, w.angle_w, w.cos_w, static_cast<unsigned long long>(r.vectors), r.worst_lsb,
-        r.worst_at.alpha_n, r.worst_at.beta_n, r.worst_at.alpha_l, r.worst_at.beta_l, r.rms_lsb(),
-        seconds);
+        formula.c_str(), what, w.angle_w, w.cos_w, static_cast<unsigned long long>(r.vectors),
+        r.worst_lsb, r.worst_at.alpha_n, r.worst_at.beta_n, r.worst_at.alpha_l, r.worst_at.beta_l,
+        r.rms_lsb(), seconds);
 }
 }  // namespace
 
 int main(int argc, char** argv) {
+    polardot::check_standard_output_at_exit("polardot-accuracy");
     CLI::App app{
         "polardot-accuracy: worst and RMS error of the bit-exact result against the exact dot "
         "product\nof the quantized angles, in LSB (2^-COS_W)."};
@@ -57,10 +60,9 @@ int main(int argc, char** argv) {
                    "or all")
         ->capture_default_str();
     app.add_option("--assert-bound", bound, "exit 1 when the worst error exceeds B LSB");
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::ParseError& e) {
-        return app.exit(e) == 0 ? 0 : 2;
+    if (const int rc = polardot::parse_command_line(app, argc, argv, "polardot-accuracy");
+        rc >= 0) {
+        return rc;
     }
     if (!exhaustive && !saturated && random == 0) {
         std::cerr << "polardot-accuracy: choose --exhaustive, --saturated or --random N\n";

@@ -8,9 +8,11 @@
 
 #include "polardot/output_file.hpp"
 #include "polardot/prom_hex.hpp"
+#include "polardot/tool_cli.hpp"
 #include "polardot/widths.hpp"
 
 int main(int argc, char** argv) {
+    polardot::check_standard_output_at_exit("polardot-prom");
     CLI::App app{
         "polardot-prom: write the quarter-wave cosine table that PROM1 loads with $readmemh.\n"
         "Word r is min(round(2^COS_W cos(2 pi r / 2^ANGLE_W)), 2^COS_W - 1), r < 2^(ANGLE_W-2)."};
@@ -33,11 +35,8 @@ int main(int argc, char** argv) {
     bool print_name = false;
     app.add_flag("--name", print_name, "print the canonical file name for these widths and exit");
 
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::ParseError& e) {
-        const int rc = app.exit(e);
-        return rc == 0 ? 0 : 2;
+    if (const int rc = polardot::parse_command_line(app, argc, argv, "polardot-prom"); rc >= 0) {
+        return rc;
     }
     if (print_name) {
         std::cout << polardot::prom_hex_name(widths) << '\n';

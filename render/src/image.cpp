@@ -6,6 +6,9 @@
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
+#include <string>
+
+#include "polardot/output_file.hpp"
 
 namespace polardot::render {
 
@@ -40,9 +43,17 @@ double HeightMap::sample(double u, double v) const {
            fy * ((1 - fx) * px(x0, y0 + 1) + fx * px(x0 + 1, y0 + 1));
 }
 
-void write_png(const std::string& path, const RgbImage& image) {
-    File f(std::fopen(path.c_str(), "wb"));
-    if (!f) throw std::runtime_error("cannot write " + path);
+namespace {
+// libpng's write callback: the encoded bytes go to memory, and from there
+// through the output layer in one piece.
+void append_bytes(png_structp png, png_bytep data, png_size_t size) {
+    auto* bytes = static_cast<std::string*>(png_get_io_ptr(png));
+    bytes->append(reinterpret_cast<const char*>(data), size);
+}
+void no_flush(png_structp) {}
+
+std::string encode_png(const std::string& path, const RgbImage& image) {
+    std::string bytes;
     std::string what;
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &what, png_fail, png_warn);
     png_infop info = png ? png_create_info_struct(png) : nullptr;
@@ -54,7 +65,7 @@ void write_png(const std::string& path, const RgbImage& image) {
         png_destroy_write_struct(&png, &info);
         throw std::runtime_error("libpng: " + what + " writing " + path);
     }
-    png_init_io(png, f.get());
+    png_set_write_fn(png, &bytes, append_bytes, no_flush);
     png_set_IHDR(png, info, static_cast<png_uint_32>(image.width),
                  static_cast<png_uint_32>(image.height), 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                  PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
@@ -64,7 +75,15 @@ void write_png(const std::string& path, const RgbImage& image) {
     }
     png_write_end(png, info);
     png_destroy_write_struct(&png, &info);
-    if (std::fflush(f.get()) != 0) throw std::runtime_error("cannot write " + path);
+    return bytes;
+}
+}  // namespace
+
+void write_png(const std::string& path, const RgbImage& image) {
+    const std::string bytes = encode_png(path, image);
+    OutputFile out(path);
+    out.write(bytes.data(), bytes.size());
+    out.commit();
 }
 
 HeightMap read_grey_png(const std::string& path) {

@@ -3,9 +3,11 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 #include "polardot/sim/stimulus.hpp"
 #include "polardot/sim/vector_io.hpp"
+#include "polardot/tool_cli.hpp"
 
 namespace polardot::sim {
 
@@ -18,8 +20,11 @@ void add_sim_options(CLI::App& app, SimOptions& o) {
     app.add_option("-i,--input,input", o.input,
                    "CSV file of vectors, one per line alpha_n,beta_n,alpha_l,beta_l "
                    "('#' comments and blank lines ignored), or - for standard input");
-    app.add_option("-u,--units", o.units, "unit of the input angles")
+    app.add_option("-u,--units", o.units,
+                   "unit of the input file's angles; without it, the unit its header names "
+                   "(alpha_n_deg,beta_n_deg,alpha_l_deg,beta_l_deg, or _rad, _code), else code")
         ->check(CLI::IsMember({"code", "deg", "rad"}))
+        ->each([&o](const std::string&) { o.units_given = true; })
         ->capture_default_str();
     app.add_option("-r,--random", o.random,
                    "also feed N random vectors (drawn as they are fed: any N, no memory cost)")
@@ -61,6 +66,7 @@ void add_sim_options(CLI::App& app, SimOptions& o) {
     app.add_option("--burst", o.burst, "mean length of a stall run, in clocks (1: independent)")
         ->check(CLI::Range(1.0, 1e6))
         ->capture_default_str();
+    add_prom_dir_option(app, o.prom_dir);
 }
 
 std::string check_sim_options(const SimOptions& o) {
@@ -76,20 +82,40 @@ std::string check_sim_options(const SimOptions& o) {
     return {};
 }
 
-std::vector<AngleVector> gather_vectors(const SimOptions& o, const Widths& widths) {
+std::vector<AngleVector> gather_vectors(const SimOptions& o, const Widths& widths,
+                                        const std::string& program, std::string* units_line) {
     std::vector<AngleVector> vectors;
-    const AngleUnit unit = parse_unit(o.units);
+    const std::optional<AngleUnit> unit =
+        o.units_given ? std::optional<AngleUnit>(parse_unit(o.units)) : std::nullopt;
+    std::string units = "code (generated vectors: --corners, --random)";
     if (!o.input.empty()) {
+        const std::string source = o.input == "-" ? "<stdin>" : o.input;
+        VectorFile file;
         if (o.input == "-") {
-            vectors = read_vectors(std::cin, "<stdin>", widths, unit);
+            file = read_vector_file(std::cin, source, widths, unit);
         } else {
             std::ifstream in(o.input);
             if (!in) throw InputError(o.input, 0, 0, "cannot open for reading");
             in.peek();  // a directory opens but fails on the first read
             if (in.bad()) throw InputError(o.input, 0, 0, "cannot read (is it a directory?)");
-            vectors = read_vectors(in, o.input, widths, unit);
+            file = read_vector_file(in, source, widths, unit);
+        }
+        vectors = std::move(file.vectors);
+        if (!file.warning.empty()) std::cerr << program << ": warning: " << file.warning << '\n';
+        units = unit_name(file.unit);
+        switch (file.unit_from) {
+            case UnitFrom::option:
+                units += std::string(" (--units ") + unit_name(file.unit) + ")";
+                break;
+            case UnitFrom::header:
+                units += " (the header of " + source + ")";
+                break;
+            case UnitFrom::fallback:
+                units += " (the default: no --units, no unit in a header)";
+                break;
         }
     }
+    if (units_line) *units_line = units;
     if (o.corners) {
         for (const auto& v : corner_vectors(widths)) vectors.push_back(v);
     }
@@ -131,15 +157,9 @@ TraceWindow trace_window(const SimOptions& o) {
     return w;
 }
 
-RunOutputs::RunOutputs(const SimOptions& o) : trace_path_(o.trace_path()) {
+RunOutputs::RunOutputs(const SimOptions& o) {
     if (!o.output.empty()) csv_ = std::make_unique<OutputFile>(o.output);
-    if (!trace_path_.empty()) {
-        check_writable_target(trace_path_);
-        trace_temp_ = temporary_name_for(trace_path_);
-        track_temporary(trace_temp_);
-        std::ofstream probe(trace_temp_);  // fail now, not after the run
-        if (!probe) throw std::runtime_error("cannot write " + trace_path_);
-    }
+    if (o.tracing()) check_writable_target(o.trace_path());
 }
 
 void RunOutputs::attach(StreamOptions& so, int cos_w) {
@@ -151,16 +171,7 @@ void RunOutputs::attach(StreamOptions& so, int cos_w) {
     };
 }
 
-RunOutputs::~RunOutputs() {
-    if (!committed_ && !trace_temp_.empty()) {
-        std::remove(trace_temp_.c_str());
-        untrack_temporary(trace_temp_);
-    }
-}
-
 void RunOutputs::commit() {
-    if (!trace_path_.empty()) rename_into_place(trace_temp_, trace_path_);
-    committed_ = true;
     if (csv_) csv_->commit();
 }
 

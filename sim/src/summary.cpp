@@ -14,10 +14,12 @@ std::string fmt(const char* format, double value) {
 }  // namespace
 
 void print_summary(std::ostream& out, const std::string& program, const std::string& design,
-                   const Widths& widths, const StreamReport& r) {
+                   const Widths& widths, const RunInput& input, const StreamReport& r) {
     const double lsb = std::ldexp(1.0, -widths.cos_w);
     out << program << ": design " << design << ", ANGLE_W=" << widths.angle_w
         << " COS_W=" << widths.cos_w << '\n';
+    out << "  input units         " << input.units << '\n';
+    out << "  PROM table          " << input.prom_table << '\n';
     out << "  vectors             " << r.vectors << '\n';
     out << "  results             " << r.results << '\n';
     out << "  clocks              " << r.clocks << '\n';

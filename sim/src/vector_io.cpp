@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <limits>
+#include <optional>
+#include <utility>
 
 namespace polardot::sim {
 
@@ -39,7 +41,56 @@ std::string quoted(const std::string& s) {
     return "'" + shown + "...' (" + std::to_string(s.size()) + " characters)";
 }
 
+// Every message about a malformed or out-of-range code says how the field
+// was read and how to read degrees or radians instead.
+const char* const kCodeHint =
+    " (read as an angle code; for degrees or radians give --units deg or --units rad)";
+
+// The unit a header line declares: the four field names, each with the
+// same suffix (none, _code, _deg or _rad).  Returns false when the line is
+// not a header; sets `declared` when it names a unit.
+bool header_unit(const std::vector<std::string>& fields, std::optional<AngleUnit>& declared,
+                 std::string& mixed) {
+    if (fields.size() != 4) return false;
+    static const std::pair<const char*, std::optional<AngleUnit>> kSuffixes[] = {
+        {"", std::nullopt},
+        {"_code", AngleUnit::code},
+        {"_deg", AngleUnit::degrees},
+        {"_rad", AngleUnit::radians}};
+    int found[4];
+    for (int f = 0; f < 4; ++f) {
+        found[f] = -1;
+        for (int k = 0; k < 4; ++k) {
+            if (fields[static_cast<std::size_t>(f)] ==
+                std::string(kFieldNames[f]) + kSuffixes[k].first) {
+                found[f] = k;
+            }
+        }
+        if (found[f] < 0) return false;
+    }
+    mixed.clear();
+    for (int f = 1; f < 4; ++f) {
+        if (found[f] != found[0])
+            mixed = "the header mixes units: " + fields[0] + " and " +
+                    fields[static_cast<std::size_t>(f)];
+    }
+    declared = kSuffixes[found[0]].second;
+    return true;
+}
+
 }  // namespace
+
+const char* unit_name(AngleUnit unit) {
+    switch (unit) {
+        case AngleUnit::code:
+            return "code";
+        case AngleUnit::degrees:
+            return "deg";
+        case AngleUnit::radians:
+            return "rad";
+    }
+    return "?";
+}
 
 InputError::InputError(const std::string& source, std::uint64_t line, int field,
                        const std::string& what)
@@ -68,7 +119,7 @@ std::uint32_t parse_angle_field(const std::string& text, const Widths& widths, A
     if (unit == AngleUnit::code) {
         std::size_t i = text[0] == '+' ? 1 : 0;
         if (i == text.size()) {
-            error = quoted(text) + " is not a decimal integer";
+            error = quoted(text) + " is not a decimal integer code" + kCodeHint;
             return 0;
         }
         std::uint64_t value = 0;
@@ -80,6 +131,7 @@ std::uint32_t parse_angle_field(const std::string& text, const Widths& widths, A
                 if (text[0] == '-')
                     error = quoted(text) + " is negative; codes are in [0, " +
                             std::to_string(widths.angle_mask()) + "]";
+                error += kCodeHint;
                 return 0;
             }
             if (value > (std::uint64_t{1} << 40)) too_big = true;
@@ -87,7 +139,7 @@ std::uint32_t parse_angle_field(const std::string& text, const Widths& widths, A
         }
         if (too_big || value > widths.angle_mask()) {
             error = "code " + quoted(text) + " is out of range [0, " +
-                    std::to_string(widths.angle_mask()) + "]";
+                    std::to_string(widths.angle_mask()) + "]" + kCodeHint;
             return 0;
         }
         return static_cast<std::uint32_t>(value);
@@ -120,12 +172,15 @@ std::uint32_t parse_angle_field(const std::string& text, const Widths& widths, A
     return *code;
 }
 
-std::vector<AngleVector> read_vectors(std::istream& in, const std::string& source,
-                                      const Widths& widths, AngleUnit unit) {
-    std::vector<AngleVector> out;
+VectorFile read_vector_file(std::istream& in, const std::string& source, const Widths& widths,
+                            std::optional<AngleUnit> unit_option) {
+    VectorFile file;
+    file.unit = unit_option.value_or(AngleUnit::code);
+    file.unit_from = unit_option ? UnitFrom::option : UnitFrom::fallback;
     std::string line;
     std::uint64_t number = 0;
     bool seen_data = false;
+    bool all_small = true;  // every value a code in [0, 360]: degrees read as codes?
     while (std::getline(in, line)) {
         ++number;
         if (number == 1 && line.compare(0, 3, "\xEF\xBB\xBF") == 0) line.erase(0, 3);
@@ -142,10 +197,23 @@ std::vector<AngleVector> read_vectors(std::istream& in, const std::string& sourc
             if (comma == std::string::npos) break;
             start = comma + 1;
         }
-        if (!seen_data && fields.size() == 4 && fields[0] == "alpha_n" && fields[1] == "beta_n" &&
-            fields[2] == "alpha_l" && fields[3] == "beta_l") {
+        std::optional<AngleUnit> declared;
+        std::string mixed;
+        if (!seen_data && header_unit(fields, declared, mixed)) {
             seen_data = true;
-            continue;  // header
+            if (!mixed.empty()) throw InputError(source, number, 0, mixed);
+            if (declared && unit_option && *declared != *unit_option) {
+                throw InputError(source, number, 0,
+                                 std::string("the header declares units ") + unit_name(*declared) +
+                                     " (" + fields[0] + ",...) but --units " +
+                                     unit_name(*unit_option) +
+                                     " was given; drop --units or make them agree");
+            }
+            if (declared) {
+                file.unit = *declared;
+                if (!unit_option) file.unit_from = UnitFrom::header;
+            }
+            continue;
         }
         seen_data = true;
         if (fields.size() != 4) {
@@ -156,13 +224,25 @@ std::vector<AngleVector> read_vectors(std::istream& in, const std::string& sourc
         std::uint32_t codes[4];
         for (int f = 0; f < 4; ++f) {
             std::string error;
-            codes[f] = parse_angle_field(fields[f], widths, unit, error);
+            codes[f] = parse_angle_field(fields[f], widths, file.unit, error);
             if (!error.empty()) throw InputError(source, number, f + 1, error);
+            if (codes[f] > 360) all_small = false;
         }
-        out.push_back({codes[0], codes[1], codes[2], codes[3]});
+        file.vectors.push_back({codes[0], codes[1], codes[2], codes[3]});
     }
     if (in.bad()) throw InputError(source, number, 0, "read error");
-    return out;
+    if (file.unit == AngleUnit::code && file.unit_from == UnitFrom::fallback && all_small &&
+        file.vectors.size() >= kDegreesWarningRows) {
+        file.warning = source + ": all " + std::to_string(file.vectors.size()) +
+                       " vectors lie in 0..360; if these are degrees, run with --units deg "
+                       "(or name the columns alpha_n_deg,beta_n_deg,alpha_l_deg,beta_l_deg)";
+    }
+    return file;
+}
+
+std::vector<AngleVector> read_vectors(std::istream& in, const std::string& source,
+                                      const Widths& widths, AngleUnit unit) {
+    return read_vector_file(in, source, widths, unit).vectors;
 }
 
 const char* const kResultHeader = "alpha_n,beta_n,alpha_l,beta_l,dot_code,dot";

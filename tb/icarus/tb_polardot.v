@@ -4,7 +4,11 @@
 // polardot_pipe or one of the cost study's polar blocks.  It reads the vectors with $readmemh, drives them with
 // valid/ready under random input gaps and output back-pressure, checks that
 // no output is X or Z after reset and that a stalled output holds, and
-// writes every result to a file for the C++ side to compare.
+// writes every result to a file for the C++ side to compare.  During the
+// reset at the start it can offer a vector (+poison=) with in_valid high and
+// counts the clocks where in_ready or out_valid is not 0: the block must
+// take nothing and offer nothing while rst_n is low, and that vector must
+// never come out (the source drops it when reset ends).
 //
 // Parameters (set with iverilog -P)
 //   DESIGN     0: polardot_fig2, 1: polardot_pipe, and the cost study's
@@ -22,6 +26,8 @@
 //   +seed=S         seed of $random for the stall patterns
 //   +stall_in=P     percent of clocks the driver holds a vector back
 //   +stall_out=P    percent of clocks out_ready is low
+//   +reset_clocks=R rising edges rst_n stays low at the start (default 2)
+//   +poison=HEX     offered with in_valid high during that reset
 module tb_polardot;
   parameter integer DESIGN = 0;
   parameter integer ANGLE_W = 12;
@@ -30,7 +36,7 @@ module tb_polardot;
   parameter integer MAX_N = 1 << 20;
 
   reg clk = 1'b0;
-  reg rst_n = 1'b0;
+  reg rst_n = 1'b1;  // falls at time 1, before the first edge
   reg in_valid = 1'b0;
   reg out_ready = 1'b0;
   reg [ANGLE_W-1:0] alpha_n = 0, beta_n = 0, alpha_l = 0, beta_l = 0;
@@ -104,6 +110,8 @@ module tb_polardot;
   reg [8*512-1:0] vectors_file, results_file;
   integer n, seed, stall_in, stall_out, fd;
   integer sent = 0, received = 0, clocks = 0, xz_clocks = 0, held_errors = 0;
+  integer reset_clocks, reset_seen = 0, reset_errors = 0;
+  reg [4*ANGLE_W-1:0] poison;
   reg last_held = 1'b0;
   reg signed [COS_W+1:0] last_dot = 0;
 
@@ -121,11 +129,18 @@ module tb_polardot;
     if (!$value$plusargs("seed=%d", seed)) seed = 1;
     if (!$value$plusargs("stall_in=%d", stall_in)) stall_in = 0;
     if (!$value$plusargs("stall_out=%d", stall_out)) stall_out = 0;
+    if (!$value$plusargs("reset_clocks=%d", reset_clocks)) reset_clocks = 2;
+    if ($value$plusargs("poison=%h", poison)) begin
+      {alpha_n, beta_n, alpha_l, beta_l} = poison;
+      in_valid = 1'b1;
+    end
     $readmemh(vectors_file, vectors, 0, n - 1);
     fd = $fopen(results_file, "w");
     if (fd == 0) $fatal(1, "tb_polardot: cannot write results");
-    repeat (2) @(posedge clk);
-    rst_n <= 1'b1;
+    #1 rst_n = 1'b0;
+    repeat (reset_clocks) @(posedge clk);
+    rst_n    <= 1'b1;
+    in_valid <= 1'b0;  // the source forgets the vector it offered in reset
   end
 
   // Driver: valid never waits for ready and stays up until taken.
@@ -140,6 +155,14 @@ module tb_polardot;
           in_valid <= 1'b0;
         end
       end
+    end
+  end
+
+  // Reset: nothing taken, nothing offered (in_ready and out_valid exactly 0).
+  always @(posedge clk) begin
+    if (!rst_n) begin
+      reset_seen = reset_seen + 1;
+      if (in_ready !== 1'b0 || out_valid !== 1'b0) reset_errors = reset_errors + 1;
     end
   end
 
@@ -158,8 +181,8 @@ module tb_polardot;
       out_ready <= !chance(stall_out);
       if (received == n) begin
         $fclose(fd);
-        $display("tb_polardot: design %0d, %0d vectors, %0d results, %0d clocks, %0d x/z, %0d hold errors",
-                 DESIGN, sent, received, clocks, xz_clocks, held_errors);
+        $display("tb_polardot: design %0d, %0d vectors, %0d results, %0d clocks, %0d x/z, %0d hold errors, %0d of %0d reset clocks ready or valid",
+                 DESIGN, sent, received, clocks, xz_clocks, held_errors, reset_errors, reset_seen);
         $finish;
       end
       if (clocks > 20 * n + 1000) begin

@@ -38,12 +38,13 @@ public:
 
     explicit Fig2CycleModel(const GoldenModel& golden) : golden_(golden) {}
 
-    // Outputs during the current clock, a function of the registers alone
-    // (in_ready does not depend on out_ready; the argument is for symmetry
-    // with PipeCycleModel).
-    bool in_ready(bool out_ready = false) const {
+    // Outputs during the current clock, a function of the registers and
+    // rst_n alone (in_ready does not depend on out_ready; the argument is for
+    // symmetry with PipeCycleModel).  in_ready is low while rst_n is low: a
+    // vector offered during reset is not taken.
+    bool in_ready(bool out_ready = false, bool rst_n = true) const {
         (void)out_ready;
-        return !regs_.busy || regs_.phase == 2;
+        return rst_n && (!regs_.busy || regs_.phase == 2);
     }
     bool out_valid() const { return regs_.out_valid; }
     std::int32_t dot() const { return regs_.dot; }

@@ -25,8 +25,9 @@ public:
 
     explicit PipeCycleModel(const GoldenModel& golden) : golden_(golden) {}
 
-    // in_ready depends on out_ready through the stage enables.
-    bool in_ready(bool out_ready) const;
+    // in_ready depends on out_ready through the stage enables; it is low
+    // while rst_n is low (a vector offered during reset is not taken).
+    bool in_ready(bool out_ready, bool rst_n = true) const;
     bool out_valid() const { return regs_.out_valid; }
     std::int32_t dot() const { return regs_.dot; }
     const PipeRegisters& registers() const { return regs_; }

@@ -37,7 +37,8 @@ class StudyCycleModel {
 public:
     StudyCycleModel(const FormulaModel& formula, bool one_prom, int stages);
 
-    bool in_ready(bool out_ready) const;
+    // Low while rst_n is low: a vector offered during reset is not taken.
+    bool in_ready(bool out_ready, bool rst_n = true) const;
     const StudyRegisters& registers() const { return regs_; }
     void step(const BlockInputs& in);
 

@@ -23,7 +23,9 @@ struct HeightMap {
     double sample(double u, double v) const;
 };
 
-// Throws std::runtime_error naming the file and what is wrong.
+// Through the output layer (polardot/output_file.hpp): a temporary renamed
+// into place, or in place for a device or FIFO.  Throws std::runtime_error
+// naming the file and what is wrong.
 void write_png(const std::string& path, const RgbImage& image);
 HeightMap read_grey_png(const std::string& path);
 

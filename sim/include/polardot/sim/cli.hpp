@@ -22,6 +22,8 @@ struct SimOptions {
     std::string design = "seq";  // seq: Fig. 2, one PROM; pipe: one result per clock
     std::string input;
     std::string units = "code";
+    bool units_given = false;  // --units on the command line (not the default)
+    std::string prom_dir;      // --prom-dir (polardot/prom_locate.hpp)
     std::uint64_t random = 0;
     std::uint64_t seed = 1;
     bool corners = false;
@@ -44,8 +46,13 @@ void add_sim_options(CLI::App& app, SimOptions& o);
 std::string check_sim_options(const SimOptions& o);
 
 // The listed vectors of the run (input file, then corners), read before any
-// simulation; throws InputError on bad input or when the run has none.
-std::vector<AngleVector> gather_vectors(const SimOptions& o, const Widths& widths);
+// simulation; throws InputError on bad input or when the run has none.  A
+// warning about the file (degrees read as codes?) goes to standard error as
+// "<program>: warning: ...".  units_line, when given, receives what the
+// summary says about the input's unit ("deg (--units deg)").
+std::vector<AngleVector> gather_vectors(const SimOptions& o, const Widths& widths,
+                                        const std::string& program,
+                                        std::string* units_line = nullptr);
 
 // The listed vectors, then --random N vectors drawn as they are fed.
 VectorSource vector_source(const SimOptions& o, const Widths& widths,
@@ -55,25 +62,20 @@ VectorSource vector_source(const SimOptions& o, const Widths& widths,
 StreamOptions stream_options(const SimOptions& o);
 TraceWindow trace_window(const SimOptions& o);
 
-// The files a run writes: the result CSV and the waveform, each under a
-// temporary name until commit() renames it into place.
+// The result CSV of a run, through the output layer (output_file.hpp): it
+// appears under its name only when commit() succeeds.  The waveform goes
+// through the same layer in the harness (open_trace / close_trace).
 class RunOutputs {
 public:
-    explicit RunOutputs(const SimOptions& o);  // throws std::runtime_error
-    ~RunOutputs();                             // removes what was not committed
-    RunOutputs(const RunOutputs&) = delete;
-    RunOutputs& operator=(const RunOutputs&) = delete;
+    // Opens the CSV and checks that the waveform's path can be written, so
+    // that a bad path fails before the run; throws WriteError.
+    explicit RunOutputs(const SimOptions& o);
     // Writes the header now; on_result() appends a line per result.
     void attach(StreamOptions& so, int cos_w);
-    // Where the tracer should write ("" without --vcd / --fst).
-    const std::string& trace_temp() const { return trace_temp_; }
-    void commit();  // after the tracer closed; throws std::runtime_error
+    void commit();  // throws WriteError
 
 private:
-    std::string trace_path_;
-    std::string trace_temp_;
     std::unique_ptr<OutputFile> csv_;
-    bool committed_ = false;
 };
 
 }  // namespace polardot::sim

@@ -11,6 +11,7 @@
 
 #include "polardot/fig2_cycle_model.hpp"
 #include "polardot/pipe_cycle_model.hpp"
+#include "polardot/prom_locate.hpp"
 #include "polardot/sim/harness.hpp"
 
 namespace polardot::sim {
@@ -96,8 +97,11 @@ class BlockDut {
 public:
     using Registers = typename Design::Registers;
 
+    // PROM1's table comes from prom_table() (polardot/prom_locate.hpp): the
+    // tool's --prom-dir, $POLARDOT_PROM_DIR or prom/ next to the executable,
+    // checked against the golden model's table; throws PromError when none.
     BlockDut(const Widths& widths, bool tracing_allowed)
-        : widths_(widths), harness_(tracing_allowed) {
+        : widths_(widths), harness_(tracing_allowed, prom_table(widths)) {
         auto& t = harness_.top();
         t.rst_ni = 0;
         t.in_valid_i = 0;

@@ -12,10 +12,7 @@
 #ifndef POLARDOT_TRACE
 #define POLARDOT_TRACE 1
 #endif
-#if POLARDOT_TRACE
-#include <verilated_fst_c.h>
-#include <verilated_vcd_c.h>
-#endif
+#include "polardot/sim/checked_trace.hpp"
 
 #include <cstdint>
 #include <limits>
@@ -28,22 +25,32 @@
 namespace polardot::sim {
 
 #if POLARDOT_TRACE
-using VcdTrace = VerilatedVcdC;
-using FstTrace = VerilatedFstC;
+using VcdTrace = CheckedVcdC;  // write errors reported (checked_trace.hpp)
+using FstTrace = CheckedFstC;
 #else
 struct VcdTrace {};  // tracing compiled out: open_trace() throws
 struct FstTrace {};
 #endif
 using DefaultTrace = VcdTrace;
 
-// Trace is VerilatedVcdC or VerilatedFstC, matching how VModel was built
-// (--trace or --trace-fst).
+// Trace is VcdTrace or FstTrace, matching how VModel was built (--trace or
+// --trace-fst).
 template <class VModel, class Trace = DefaultTrace>
 class Harness {
 public:
     // tracing_allowed: whether open_vcd() may be called later.
-    explicit Harness(bool tracing_allowed = false)
+    // prom_file: PROM1's table, passed to the model as +polardot_prom=<path>
+    // before its first eval (the initial block of rtl/polardot_rom.v reads
+    // it); "" leaves the model with the PROM_FILE it was built with.
+    explicit Harness(bool tracing_allowed = false, const std::string& prom_file = {})
         : context_(std::make_unique<VerilatedContext>()), tracing_allowed_(tracing_allowed) {
+        if (!prom_file.empty()) {
+            const std::string arg = "+polardot_prom=" + prom_file;
+            const char* args[] = {arg.c_str()};
+            context_->commandArgsAdd(1, args);
+        }
+        // $value$plusargs reads the thread's context: make it this one.
+        Verilated::threadContextp(context_.get());
         context_->traceEverOn(tracing_allowed);
         context_->timeunit(-9);       // ns
         context_->timeprecision(-9);  // ns
@@ -55,24 +62,24 @@ public:
     Harness(const Harness&) = delete;
     Harness& operator=(const Harness&) = delete;
 
-    ~Harness() {
-        close_trace();
-        model_->final();
-    }
+    // A trace not closed by close_trace() is abandoned: its temporary is
+    // removed and nothing appears under its name.
+    ~Harness() { model_->final(); }
 
     VModel& top() { return *model_; }
     const VModel& top() const { return *model_; }
     std::uint64_t clocks() const { return clocks_; }
 
     // Dump every signal to a VCD (or FST) file for the clocks in
-    // [window.from, window.to).
+    // [window.from, window.to), written through the output layer: the file
+    // appears under path only when close_trace() succeeds.  A failed write
+    // throws WriteError from tick() within kCheckEvery dumps.
     void open_trace(const std::string& path, TraceWindow window = {}) {
         if (!tracing_allowed_) throw std::logic_error("Harness built without tracing allowed");
 #if POLARDOT_TRACE
         trace_ = std::make_unique<Trace>();
         model_->trace(trace_.get(), 99);
-        trace_->open(path.c_str());
-        if (!trace_->isOpen()) throw std::runtime_error("cannot open trace file " + path);
+        trace_->open_checked(path);
         window_ = window;
 #else
         (void)path;
@@ -81,11 +88,12 @@ public:
 #endif
     }
 
+    // Flush, close and move the trace into place; throws WriteError.
     void close_trace() {
 #if POLARDOT_TRACE
         if (trace_) {
-            trace_->close();
-            trace_.reset();
+            const std::unique_ptr<Trace> trace = std::move(trace_);
+            trace->commit();
         }
 #endif
     }
@@ -142,6 +150,10 @@ private:
 #if POLARDOT_TRACE
         if (trace_ && clocks_ >= window_.from_clock && clocks_ < window_.to_clock) {
             trace_->dump(context_->time());
+            if (++dumps_unchecked_ == kCheckEvery) {
+                dumps_unchecked_ = 0;
+                trace_->check();
+            }
         }
 #endif
     }
@@ -151,6 +163,8 @@ private:
 #if POLARDOT_TRACE
     std::unique_ptr<Trace> trace_;
     TraceWindow window_{};
+    static constexpr unsigned kCheckEvery = 1024;  // dumps between write checks
+    unsigned dumps_unchecked_ = 0;
 #endif
     bool tracing_allowed_;
     bool settled_ = false;  // eval() since the last edge

@@ -46,6 +46,12 @@ public:
           board_(golden, opt.context, opt.measure_error),
           in_gaps_(opt.stall_in, opt.mean_burst, opt.seed ^ 0x9e3779b97f4a7c15ULL),
           out_stalls_(opt.stall_out, opt.mean_burst, opt.seed ^ 0xc2b2ae3d27d4eb4fULL) {
+        // PROM1's table, located and checked (polardot/prom_locate.hpp), for
+        // the initial block of rtl/polardot_rom.v to read at the first eval:
+        // a SystemC model lives in the thread's context.
+        const std::string prom = prom_plusarg(prom_table(golden.widths()));
+        const char* args[] = {prom.c_str()};
+        Verilated::threadContextp()->commandArgsAdd(1, args);
         dut.clk_i(clk);
         dut.rst_ni(rst_n);
         dut.in_valid_i(in_valid);
@@ -72,8 +78,7 @@ public:
 #if POLARDOT_TRACE
         trace_ = std::make_unique<Trace>();
         dut.trace(trace_.get(), 99);
-        trace_->open(path.c_str());
-        if (!trace_->isOpen()) throw std::runtime_error("cannot open trace file " + path);
+        trace_->open_checked(path);  // the output layer (checked_trace.hpp)
         window_ = window;
 #else
         (void)path;
@@ -81,10 +86,20 @@ public:
         throw std::runtime_error("built with POLARDOT_TRACE=OFF: no waveform tracing");
 #endif
     }
+    // Flush, close and move the trace into place; throws WriteError, also
+    // for a write that failed during the run (which stopped the simulation).
     void close_trace() {
 #if POLARDOT_TRACE
-        if (trace_) trace_->close();
+        if (!trace_) return;
+        const std::unique_ptr<Trace> trace = std::move(trace_);
+        check_writes();
+        trace->commit();
 #endif
+    }
+
+    // Throws the write that failed during the run, if one did.
+    void check_writes() const {
+        if (!write_error_.empty()) throw WriteError(write_error_);
     }
 
     StreamReport report() const {
@@ -172,7 +187,13 @@ private:
                 const AngleVector v = known ? board_.front_vector() : AngleVector{};
                 board_.observe(value, report_.clocks);
                 ++report_.results;
-                if (known && opt_.on_result) opt_.on_result(v, value);
+                if (known && opt_.on_result) {
+                    try {
+                        opt_.on_result(v, value);
+                    } catch (const WriteError& e) {
+                        stop_on(e);
+                    }
+                }
                 progress_ = true;
             }
             last_held = valid && !ready;
@@ -233,13 +254,33 @@ private:
             if (in_window) trace_->dump(ns());
             wait(clk.negedge_event());
             wait(sc_core::SC_ZERO_TIME);
-            if (in_window) trace_->dump(ns());
+            if (in_window) {
+                trace_->dump(ns());
+                check_trace(clock);
+            }
             ++clock;
+        }
+    }
+    // Every 512 clocks: a failed write stops the simulation.
+    void check_trace(std::uint64_t clock) {
+        if (clock % 512 != 511) return;
+        try {
+            trace_->check();
+        } catch (const WriteError& e) {
+            stop_on(e);
         }
     }
     std::unique_ptr<Trace> trace_;
     TraceWindow window_{};
 #endif
+    // A failed write (result CSV or waveform) in a thread stops the
+    // simulation; check_writes() throws it after sc_start() returns (thrown
+    // in the thread, it would leave the kernel as an sc_report instead).
+    void stop_on(const WriteError& e) {
+        if (write_error_.empty()) write_error_ = e.what();
+        sc_core::sc_stop();
+    }
+    std::string write_error_;
 
     sc_core::sc_signal<bool> rst_n{"rst_n"}, in_valid{"in_valid"}, in_ready{"in_ready"},
         out_valid{"out_valid"}, out_ready{"out_ready"};

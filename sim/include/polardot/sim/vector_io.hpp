@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <istream>
+#include <optional>
 #include <ostream>
 #include <stdexcept>
 #include <string>
@@ -25,13 +26,44 @@ private:
     int field_;
 };
 
+// Where the unit of a file's angles came from.
+enum class UnitFrom {
+    option,    // --units given
+    header,    // the header line names it (alpha_n_deg,...), no --units
+    fallback,  // neither: codes
+};
+
+// A file of vectors as read, with the unit its angles were read in.
+struct VectorFile {
+    std::vector<AngleVector> vectors;
+    AngleUnit unit = AngleUnit::code;
+    UnitFrom unit_from = UnitFrom::fallback;
+    // "" or, for a file read as codes by default whose values all lie in
+    // [0, 360] (kDegreesWarningRows rows or more), a warning naming
+    // --units deg, prefixed with the source.
+    std::string warning;
+};
+constexpr std::size_t kDegreesWarningRows = 8;
+
 // One vector per line: alpha_n,beta_n,alpha_l,beta_l.  Blank lines and text
-// after '#' are ignored, as are a UTF-8 byte-order mark, CR before LF, spaces
-// around fields and a header line "alpha_n,beta_n,alpha_l,beta_l".  Codes are
-// decimal integers in [0, 2^angle_w); degrees and radians are decimal reals,
-// converted by angle_to_code().  Throws InputError on the first bad line.
+// after '#' are ignored, as are a UTF-8 byte-order mark, CR before LF and
+// spaces around fields.  The first line that is not blank or a comment may
+// be a header: alpha_n,beta_n,alpha_l,beta_l, or the same names each ending
+// in _code, _deg or _rad, which declares the unit (docs/formats.md, "Input
+// files").  unit_option is --units when given: a header declaring another
+// unit is an error; without it the header's unit is used, and without
+// either, codes.  Codes are decimal integers in [0, 2^angle_w); degrees and
+// radians are decimal reals, converted by angle_to_code().  Throws
+// InputError on the first bad line.
+VectorFile read_vector_file(std::istream& in, const std::string& source, const Widths& widths,
+                            std::optional<AngleUnit> unit_option);
+
+// read_vector_file() with the unit given (as --units).
 std::vector<AngleVector> read_vectors(std::istream& in, const std::string& source,
                                       const Widths& widths, AngleUnit unit);
+
+// "code", "deg", "rad": as --units spells it.
+const char* unit_name(AngleUnit unit);
 
 // Parse one field; exposed for the tests and the fuzzer.
 std::uint32_t parse_angle_field(const std::string& text, const Widths& widths, AngleUnit unit,

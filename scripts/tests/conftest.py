@@ -1,0 +1,5 @@
+# pytest: the scripts under test are plain files in scripts/, not a package.
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))

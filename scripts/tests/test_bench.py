@@ -1,0 +1,153 @@
+"""scripts/bench.py: verdicts against the spread of the runs, the page and
+the README summary rendered from saved data (no measurement runs here)."""
+import copy
+import json
+import os
+import subprocess
+import sys
+
+import pytest
+
+import bench
+
+SCRIPTS = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def fig(median, lo=None, hi=None, results=2000000):
+    lo = median if lo is None else lo
+    hi = median if hi is None else hi
+    return {"median": median, "min": lo, "max": hi, "reps": 5, "results": results,
+            "passed": True, "fingerprint": "0"}
+
+
+def data():
+    """A run shaped like the one docs/performance.md was made from (its
+    medians), each figure +-2% unless a test widens it."""
+    def f(m):
+        return fig(m, 0.98 * m, 1.02 * m)
+    figures = {"golden": f(1.19e8), "bare/pipe": f(1.67e7), "bare/seq": f(7.62e6),
+               "bare4/pipe": f(1.22e7), "bare4/seq": f(5.13e6), "sweep/pipe": f(1.41e7),
+               "sweep/seq": f(7.24e6), "check/pipe": f(7.3e6), "check/seq": f(3.96e6),
+               "vcd/pipe": f(7.29e5), "vcd/seq": f(3.5e5), "fst/pipe": f(1.07e5),
+               "fst/seq": f(6.33e4), "threads1/bare/pipe": f(1.65e7),
+               "threads2/bare/pipe": f(2.75e7), "threads1/sweep/pipe": f(1.44e7),
+               "threads2/sweep/pipe": f(2.74e7)}
+    variants = []
+    for name, m in (("verilator-defaults", 1.64e7), ("project", 1.69e7), ("pgo", 1.76e7)):
+        variants.append({"name": name, "verilator": "-O3 --x-assign fast", "cxx": "",
+                         "figures": {"bare/pipe/" + name: f(m), "sweep/pipe/" + name: f(1.3e7),
+                                     "check/pipe/" + name: f(7.3e6)}})
+    return {
+        "date": "2026-12-13 12:45 UTC", "seconds": 139.0, "reps": 5, "icarus_reps": 3,
+        "vectors": 2000000, "trace_vectors": 100000, "trace_sizes": {"bench-pipe.vcd": 82100000},
+        "machine": {"cpu": "AMD EPYC", "usable_cpus": 2, "logical_cpus": 2, "os": "Debian",
+                    "kernel": "6", "hypervisor": "KVM"},
+        "tools": {k: k for k in ("verilator", "c++", "cmake", "iverilog", "systemc", "python")},
+        "figures": figures,
+        "user_tools": {k: f(m) for k, m in (("cpp/pipe", 7.44e6), ("cpp/seq", 4.02e6),
+                                            ("systemc/pipe", 1.23e6), ("systemc/seq", 4.65e5))},
+        "icarus": {"vectors": 100000,
+                   "verilated": {"bare/pipe": f(1.66e7), "check/pipe": f(7.91e6),
+                                 "bare/seq": f(7.64e6), "check/seq": f(4.12e6)},
+                   "icarus": {"pipe": f(4.29e4), "seq": f(2.49e4)}},
+        "variants": variants,
+    }
+
+
+def target(d, short):
+    return next(t for t in bench.targets(d) if t["short"] == short)
+
+
+def test_judge_three_ways():
+    assert bench.judge(1.01e8, 1.1e8, 1.2e8, 1e8) == "met"
+    assert bench.judge(0.9e8, 0.95e8, 0.99e8, 1e8) == "not met"
+    assert bench.judge(0.95e8, 1.19e8, 1.25e8, 1e8) == "within noise"
+    assert bench.judge(0.9e8, 0.97e8, 1.0e8, 1e8) == "within noise"  # one run reached it
+
+
+def test_ratio_spans_the_worst_and_best_pairing():
+    lo, mid, hi = bench.ratio(fig(2.0, 1.8, 2.2), fig(1.0, 0.9, 1.1))
+    assert (round(lo, 4), mid, round(hi, 4)) == (round(1.8 / 1.1, 4), 2.0, round(2.2 / 0.9, 4))
+
+
+def test_golden_target_inside_the_spread_is_within_noise():
+    d = data()
+    d["figures"]["golden"] = fig(1.19e8, 0.95e8, 1.25e8)
+    assert target(d, "Golden model")["met"] == "within noise"
+    d["figures"]["golden"] = fig(1.19e8, 1.05e8, 1.25e8)
+    assert target(d, "Golden model")["met"] == "met"
+    d["figures"]["golden"] = fig(0.9e8, 0.85e8, 0.99e8)
+    assert target(d, "Golden model")["met"] == "not met"
+
+
+def test_a_verdict_does_not_flip_between_runs_inside_the_noise():
+    # The issue's case: two runs, medians either side of 10^8, spreads
+    # overlapping the target: both say "within noise", neither met nor missed.
+    one, two = data(), data()
+    one["figures"]["golden"] = fig(1.04e8, 0.93e8, 1.10e8)
+    two["figures"]["golden"] = fig(0.97e8, 0.90e8, 1.06e8)
+    assert target(one, "Golden model")["met"] == target(two, "Golden model")["met"] == "within noise"
+
+
+def test_two_threads():
+    d = data()
+    # +-2%: 1.66x with 1.60..1.73 allowed: not met
+    assert target(d, "Two threads, bare loop")["met"] == "not met"
+    # the spreads of the last run (12% and 42%): 1.8 inside: within noise
+    d["figures"]["threads1/bare/pipe"] = fig(1.65e7, 1.55e7, 1.75e7)
+    d["figures"]["threads2/bare/pipe"] = fig(2.75e7, 2.2e7, 3.35e7)
+    t = target(d, "Two threads, bare loop")
+    assert t["met"] == "within noise"
+    assert "cannot tell" in t["why"]
+    d["figures"]["threads2/sweep/pipe"] = fig(2.9e7, 2.85e7, 2.95e7)
+    d["figures"]["threads1/sweep/pipe"] = fig(1.44e7, 1.43e7, 1.45e7)
+    assert target(d, "Two threads, sweep loop")["met"] == "met"
+
+
+def test_checking_bench_far_below_target_is_not_met():
+    assert target(data(), "Checking bench at 75% of the bare loop")["met"] == "not met"
+
+
+def test_an_option_is_ahead_only_beyond_both_spreads():
+    d = data()
+    proj = d["variants"][1]["figures"]["bare/pipe/project"]
+    proj.update(min=1.5e7, max=2.0e7)  # the project's rounds spread by 29%
+    note = bench.options_note(d["variants"])
+    assert "none in this run" in note and "within noise" in note
+    assert "within noise" in bench.readme_summary(d)
+    d["variants"][2]["figures"]["bare/pipe/pgo"] = fig(2.3e7, 2.1e7, 2.4e7)
+    note = bench.options_note(d["variants"])
+    assert "beats the project's fastest: pgo" in note
+    assert "ahead in every round: pgo" in bench.readme_summary(d)
+
+
+def test_old_records_with_boolean_verdicts_still_render():
+    assert bench.verdict(True) == "**met**" and bench.verdict(False) == "**not met**"
+    assert bench.verdict("within noise") == "**within noise**"
+
+
+def test_spread_is_shown_with_every_rate():
+    assert bench.rs(fig(1.0e7, 0.9e7, 1.05e7)) == "1e+07 ±10%"
+
+
+def test_page_and_readme_block_from_saved_json(tmp_path):
+    d = data()
+    d["figures"]["golden"] = fig(1.19e8, 0.95e8, 1.25e8)
+    saved = tmp_path / "performance.json"
+    saved.write_text(json.dumps(d))
+    page = tmp_path / "performance.md"
+    r = subprocess.run([sys.executable, os.path.join(SCRIPTS, "bench.py"), "--render-from",
+                        str(saved), "--out", str(page)], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    text = page.read_text()
+    assert "| golden model >= 10^8 results/s per core |" in text
+    assert "**within noise**" in text
+    assert "±" in text
+    block = bench.readme_summary(copy.deepcopy(d))
+    assert "1.19e+08 ±20%" in block
+    assert ">= 10^8/s: **within noise**" in block
+    assert ">= 75%: **not met**" in block
+
+
+if __name__ == "__main__":
+    sys.exit(pytest.main([__file__]))
