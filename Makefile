@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # polardot: a thin front for CMake and CTest.  `make help` lists the targets.
 BUILD   ?= build
 JOBS    ?= $(shell nproc 2>/dev/null || echo 2)

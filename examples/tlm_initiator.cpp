@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The README's TLM-2.0 example, built and run by the tests: an initiator
 // asks the loosely timed target for one dot product.
 #include "polardot/sim/tlm_dot.hpp"

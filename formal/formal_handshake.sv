@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // formal_handshake: the handshake properties of polardot_fig2 (DESIGN 0) or
 // polardot_pipe (DESIGN 1), for Yosys (read_verilog -formal -sv; sat).
 //

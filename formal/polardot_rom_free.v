@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 `default_nettype none
 // polardot_rom_free: a formal-only stand-in for rtl/polardot_rom.v with the
 // same ports and register: the word read is any value (a free input at

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Bounded proofs of the handshake properties (formal/formal_handshake.sv)
 # with Yosys' SAT solver: from reset, for every input sequence of DEPTH
 # clocks (any vectors, any input gaps, any output stalls, resets at any

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer target: the option handling of polardot-sim and polardot-sim-sc
 // (sim/src/cli.cpp) and the unknown-option scan (golden/src/tool_cli.cpp).
 // The input is split at newlines into argv.

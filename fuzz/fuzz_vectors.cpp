@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer target: the CSV vector reader (sim/src/vector_io.cpp).
 // The first byte picks the widths, the unit and whether it was given as
 // --units (else the header's, else codes); the rest is the file.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // polardot-render: renders a bump-mapped scene whose normals are polar angle
 // codes, with every dot product from the Verilated pipelined block (checked
 // against the golden model), the golden model, or double precision, and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 `default_nettype none
 // polardot_cart: the Cartesian dot product, formula (1), for the cost
 // study: N and L come as three signed components each, no lookup, three

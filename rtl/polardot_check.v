@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 `default_nettype none
 // polardot_check: the supported range of every parameter of every polardot
 // module, written once.  Each module instantiates it (u_check, no ports)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 `default_nettype none
 // polardot_combine: the arithmetic of the paper's eq. (7), combinational.
 //

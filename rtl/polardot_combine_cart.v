@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 `default_nettype none
 // polardot_combine_cart: the arithmetic of formula (1), the Cartesian dot
 // product Nx Lx + Ny Ly + Nz Lz: three multipliers, two adders, exact

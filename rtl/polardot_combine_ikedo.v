@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 `default_nettype none
 // polardot_combine_ikedo: the arithmetic of formula (3), Ikedo 2003, in the
 // corrected form (the printed form is not an identity; docs/accuracy.md):

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 `default_nettype none
 // polardot_combine_kim: the arithmetic of formula (2), Kim et al. 2001, in
 // the elevation convention of eq. (4):

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 `default_nettype none
 // polardot_combine_pts: the arithmetic of the paper's intermediate form (5),
 // product to sum:

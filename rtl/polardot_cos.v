@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 `default_nettype none
 // polardot_cos: the cosine unit.  One quarter-wave ROM (PROM1 of Fig. 2)
 // plus the quadrant fold, with a one-clock synchronous read.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 `default_nettype none
 // polardot_fig2: the dot-product block of Fig. 2 of Romaniuk, Romaniuk and
 // Blagodyr, with one cosine PROM shared by three reads through MX1.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 `default_nettype none
 // polardot_ikedo: the dot product by formula (3), Ikedo 2003, corrected:
 // cos(aL - aN) + cos aN cos aL (cos(bL - bN) - 1).  Four cosine reads, two

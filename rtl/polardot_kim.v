@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 `default_nettype none
 // polardot_kim: the dot product by formula (2), Kim et al. 2001, in the
 // elevation convention: sin aN sin aL + cos aN cos aL cos(bL - bN).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 `default_nettype none
 // polardot_lookups: the front half every formula block of the cost study
 // shares (docs/hardware.md): the input handshake and register, the cosine

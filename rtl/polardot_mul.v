@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 `default_nettype none
 // polardot_mul: a signed multiplier, optionally split in two pipeline
 // steps for speed.  B is cut into CHUNKS slices; each slice times A is a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 `default_nettype none
 // polardot_outstage: the back half every formula block of the cost study
 // shares: the valid bits of the arithmetic's register stages, and the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 `default_nettype none
 // polardot_paper: the paper's formula (7) in the shell of the cost study,
 // 1/2 (G1 + G2) (C + 1) - G2, with the same polardot_combine as the Fig. 2

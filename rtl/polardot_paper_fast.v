@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 `default_nettype none
 // polardot_paper_fast: formula (7) at one result per clock, pipelined to run
 // at 100 MHz or more on an iCE40 HX8K (docs/hardware.md): polardot_paper with

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 `default_nettype none
 // polardot_pipe: the dot product of eq. (7) at one result per clock.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 `default_nettype none
 // polardot_pipereg: an optional pipeline register.  With ENABLE = 1 it is a
 // WIDTH-bit register loaded on en_i; with ENABLE = 0 it is a wire, so an

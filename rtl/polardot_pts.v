@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 `default_nettype none
 // polardot_pts: the dot product by the paper's intermediate form (5),
 // 1/2 (G1 + G2) C + 1/2 (G1 - G2).  Three cosine reads, one multiplier, a

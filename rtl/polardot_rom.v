@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 `default_nettype none
 // polardot_rom: synchronous-read ROM, contents loaded by $readmemh.
 //

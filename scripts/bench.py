@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
 """make bench: how fast the simulator runs, measured, into docs/performance.md.
 
 Every figure is results per second, the median of --reps runs of the same

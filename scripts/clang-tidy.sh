@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # clang-tidy on the project's own C++ with the committed .clang-tidy, using
 # the build's compile_commands.json.  Fails on any finding.
 #   scripts/clang-tidy.sh BUILD_DIR

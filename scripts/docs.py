@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
 """Generated blocks in README.md and docs/*.md: fill them, check them, and run
 the README's example commands.
 

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Build the libFuzzer targets with clang (ASan + UBSan) in their own build
 # directory and run each for SECONDS, starting from the committed seed
 # corpus (fuzz/corpus/<target>); new inputs go to BUILD/corpus/<target>,

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # verilator --lint-only -Wall on every RTL module, at every parameter set the
 # project builds.  Waivers, if any, live in rtl/lint.vlt with their reasons.
 set -euo pipefail

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
 """Write docs/hardware.md: the cost study of formulas (1), (2), (3), (5), (7).
 
 Inputs, all produced by the same run (make report):
@@ -24,6 +25,9 @@ import re
 import subprocess
 import sys
 import tempfile
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from docs import write_atomic  # noqa: E402  (scripts/docs.py: temporary, fsync, rename)
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 RTL = os.path.join(ROOT, "rtl")
@@ -220,7 +224,17 @@ def write_report(args):
     ops = rtl_operations()
     mva = multiplier_vs_adder()
     cost, versions = read_cost(args.cost)
-    chart(cost, os.path.abspath(args.png))
+    # gnuplot writes a temporary beside the chart, renamed over it when complete.
+    png = os.path.realpath(os.path.abspath(args.png))
+    fd, tmp_png = tempfile.mkstemp(dir=os.path.dirname(png), prefix="." + os.path.basename(png) + ".tmp")
+    os.close(fd)
+    try:
+        chart(cost, tmp_png)
+        os.chmod(tmp_png, 0o644)
+        os.replace(tmp_png, png)
+    finally:
+        if os.path.exists(tmp_png):
+            os.unlink(tmp_png)
     by = {r["config"]: r for r in cost}
 
     L = []
@@ -376,8 +390,7 @@ def write_report(args):
     L.append("## Conclusions\n")
     L.append(conclusions(by, acc, mva))
     L.append("")
-    with open(args.out, "w") as fh:
-        fh.write("\n".join(L))
+    write_atomic(args.out, "\n".join(L))
 
 
 def conclusions(by, acc, mva):

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Install what polardot needs from Debian's packages: apt-get when root,
 # otherwise print the exact command and stop.
 set -euo pipefail

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Regenerate docs/wave.png: GTKWave showing a real trace of the current RTL
 # with the Fig. 2 view (rtl/polardot_fig2.gtkw), under a virtual X server.
 #   scripts/wave-screenshot.sh BUILD_DIR

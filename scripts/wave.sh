@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # make wave: a short stream with input gaps and output stalls, traced, then
 # opened in GTKWave with the Fig. 2 view when a display is there; otherwise
 # the exact command is printed.

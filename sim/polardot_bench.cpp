@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // polardot-bench: results per second of the golden model and of the
 // Verilated blocks, bare and checked, traced and not, on one and more
 // threads (docs/performance.md; scripts/bench.py runs it and writes the

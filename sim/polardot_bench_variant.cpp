@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // polardot-bench-variant-<name>: the pipelined block built with one set of
 // Verilator and compiler options (CMakeLists.txt, polardot_bench_variant),
 // timed by the same loops as polardot-bench, so that scripts/bench.py can

@@ -1,5 +1,6 @@
+// SPDX-License-Identifier: Apache-2.0
 // polardot-sim: feeds angle vectors to the Verilated Fig. 2 block and checks
-// every result bit for bit against the golden model (SPEC section 5).
+// every result bit for bit against the golden model (README, "Running your own vectors").
 #include <CLI/CLI.hpp>
 
 #include <iostream>
@@ -52,7 +53,7 @@ int main(int argc, char** argv) {
         "result bit for bit against the golden model, and every "
         "register\nagainst the cycle model on every clock.\n"
         "The summary goes to standard error; the exit status is 0 only when every result "
-        "matched,\n1 on a mismatch, 2 on bad input or options."};
+        "matched,\n1 on a mismatch, 2 on bad input or options or a missing or wrong PROM table."};
     polardot::sim::SimOptions o;
     polardot::sim::add_sim_options(app, o);
     if (const int rc = polardot::parse_command_line(app, argc, argv, "polardot-sim"); rc >= 0) {
@@ -74,10 +75,13 @@ int main(int argc, char** argv) {
         if (o.design == "pipe") {
             return fst ? run<PipeDesign, PipeModel_a12_c12_fst, FstTrace>(o, std::move(vectors),
                                                                           files, input)
-                       : run<PipeDesign, PipeModel_a12_c12, VcdTrace>(o, std::move(vectors), files, input);
+                       : run<PipeDesign, PipeModel_a12_c12, VcdTrace>(o, std::move(vectors), files,
+                                                                      input);
         }
-        return fst ? run<Fig2Design, Fig2Model_a12_c12_fst, FstTrace>(o, std::move(vectors), files, input)
-                   : run<Fig2Design, Fig2Model_a12_c12, VcdTrace>(o, std::move(vectors), files, input);
+        return fst ? run<Fig2Design, Fig2Model_a12_c12_fst, FstTrace>(o, std::move(vectors), files,
+                                                                      input)
+                   : run<Fig2Design, Fig2Model_a12_c12, VcdTrace>(o, std::move(vectors), files,
+                                                                  input);
     } catch (const std::exception& e) {
         std::cerr << "polardot-sim: " << e.what() << '\n';
         return 2;

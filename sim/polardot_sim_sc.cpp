@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // polardot-sim-sc: the SystemC bench of the Fig. 2 block.  The same options,
 // vectors, stall patterns, scoreboard and summary as polardot-sim; the block
 // is Verilator's --sc build, clocked by an sc_clock.
@@ -90,7 +91,8 @@ int sc_main(int argc, char** argv) {
         }
         return fst ? run<Fig2Design, Fig2ScModel_a12_c12_fst, FstTrace>(o, std::move(vectors),
                                                                         files, input)
-                   : run<Fig2Design, Fig2ScModel_a12_c12, VcdTrace>(o, std::move(vectors), files, input);
+                   : run<Fig2Design, Fig2ScModel_a12_c12, VcdTrace>(o, std::move(vectors), files,
+                                                                    input);
     } catch (const std::exception& e) {
         std::cerr << "polardot-sim-sc: " << e.what() << '\n';
         return 2;

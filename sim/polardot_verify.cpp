@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // polardot-verify: the pipelined block against the golden model on every
 // distinct input (docs/performance.md, "Exhaustive verification").
 //

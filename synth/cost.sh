@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Hardware cost of every dot-product block of the cost study, one TSV row per
 # block configuration (docs/hardware.md), at ANGLE_W = COS_W = 12:
 #

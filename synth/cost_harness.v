@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 `default_nettype none
 // cost_harness: a pin-light wrapper that fits any one dot-product block of
 // the cost study into an iCE40 package for synth_ice40 and nextpnr

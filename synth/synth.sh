@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Synthesize the blocks for iCE40 with Debian's Yosys (synth_ice40) and print
 # their resources side by side.  With --check, fail unless each block's PROM1
 # copies landed in SB_RAM40_4K block RAM with the table loaded, no latch was

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The reset contract every block keeps (docs/datapath.md, "Reset"): while
 // rst_ni is low, in_ready_o and out_valid_o are low on every clock, even with
 // in_valid_i high; a vector offered then never comes out once reset ends,

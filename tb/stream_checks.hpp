@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Checks shared by the RTL tests that drive a block with run_stream().
 #pragma once
 

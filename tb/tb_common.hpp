@@ -1,9 +1,12 @@
+// SPDX-License-Identifier: Apache-2.0
 // Helpers shared by the tests.
 #pragma once
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -31,6 +34,35 @@ inline std::string read_file(const std::string& path) {
 inline int run_shell(const std::string& cmd) {
     const int raw = std::system(cmd.c_str());
     return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+}
+
+// A fresh directory under /tmp, removed with everything in it.
+struct TempDir {
+    std::string path;
+    TempDir() {
+        char tmpl[] = "/tmp/polardot-test-XXXXXX";
+        const char* made = ::mkdtemp(tmpl);
+        path = made ? made : "";
+    }
+    ~TempDir() {
+        if (!path.empty()) run_shell("rm -rf '" + path + "'");
+    }
+    TempDir(const TempDir&) = delete;
+    TempDir& operator=(const TempDir&) = delete;
+    std::string operator/(const std::string& name) const { return path + "/" + name; }
+};
+
+// The names under a directory, "./name" one a line, sorted (hidden
+// temporaries included): compared before and after a run to show that it
+// left nothing behind.
+inline std::string listing(const std::string& dir) {
+    std::string s;
+    if (FILE* p = ::popen(("cd '" + dir + "' && find . -mindepth 1 | sort").c_str(), "r")) {
+        char buf[512];
+        while (std::fgets(buf, sizeof buf, p)) s += buf;
+        ::pclose(p);
+    }
+    return s;
 }
 
 }  // namespace polardot::tb

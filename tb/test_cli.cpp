@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // polardot-sim and polardot-prom as a user runs them: exit status, messages,
 // CSV output, and no output file left behind on an error.
 #include <catch2/catch.hpp>
@@ -99,7 +100,7 @@ TEST_CASE("polardot-sim: --help names every option") {
     }
 }
 
-TEST_CASE("polardot-sim: CSV in, CSV out, bit-exact with SPEC section 2") {
+TEST_CASE("polardot-sim: CSV in, CSV out, bit-exact with docs/formats.md") {
     TempDir t;
     // Random vectors written by this test; the expected codes come from the
     // golden model, computed here and not by the tool.
@@ -316,7 +317,7 @@ std::string cmake_project_version() {
 // build: no prom/ beside it.
 std::string copy_exe(const TempDir& t, const char* exe, const std::string& name) {
     std::system(("mkdir -p '" + t.path("bin") + "'").c_str());
-    const std::string to = t.path("bin/" + name);
+    std::string to = t.path("bin/" + name);
     std::system(("cp '" + std::string(exe) + "' '" + to + "'").c_str());
     return to;
 }
@@ -375,14 +376,15 @@ TEST_CASE("unknown_option_message: values, short options, = and -- are not optio
         args.insert(args.begin(), "polardot-sim");
         return unknown_option_message(app, static_cast<int>(args.size()), args.data());
     };
-    CHECK(msg({"--units", "deg", "-", "--seed", "-1", "--stall-in=0.5", "-r", "10", "-r10"}) == "");
-    CHECK(msg({"--random", "3", "--", "--unit"}) == "");  // after --: positional
+    CHECK(
+        msg({"--units", "deg", "-", "--seed", "-1", "--stall-in=0.5", "-r", "10", "-r10"}).empty());
+    CHECK(msg({"--random", "3", "--", "--unit"}).empty());  // after --: positional
     CHECK(msg({"--unit=deg"}) == "unknown option --unit; did you mean --units?");
     CHECK(msg({"--corner"}) == "unknown option --corner; did you mean --corners?");
     CHECK(msg({"--output-file", "x"}) == "unknown option --output-file; did you mean --output?");
     CHECK(msg({"--sede", "4"}) == "unknown option --sede; did you mean --seed?");
     CHECK(msg({"-q"}) == "unknown option -q");
-    CHECK(msg({"-10.5e3", "-.5"}) == "");  // numbers are values
+    CHECK(msg({"-10.5e3", "-.5"}).empty());  // numbers are values
 }
 
 TEST_CASE("polardot-sim: the summary states the unit it read and the PROM table") {
@@ -474,8 +476,8 @@ TEST_CASE("polardot-sim: a moved executable finds no PROM table: a clear error, 
                          "ANGLE_W=12 COS_W=12); looked in " +
                          bin + "/prom/polardot_cos_a12_c12.hex, " + bin +
                          "/../share/polardot/prom/polardot_cos_a12_c12.hex ($POLARDOT_PROM_DIR "
-                         "not set); give --prom-dir DIR or set POLARDOT_PROM_DIR; run `make "
-                         "prom`") != std::string::npos);
+                         "not set); give --prom-dir DIR or set POLARDOT_PROM_DIR; run 'make "
+                         "prom'") != std::string::npos);
         CHECK(r.err.find("PASS") == std::string::npos);
         CHECK(r.err.find("FAIL") == std::string::npos);
         CHECK(r.err.find("readmem") == std::string::npos);
@@ -501,13 +503,13 @@ TEST_CASE("polardot-sim: a truncated or wrong-width PROM table is refused before
     std::system(("mkdir -p '" + t.path("bin/prom") + "' '" + t.path("other") + "'").c_str());
     const std::string good = prom_hex_text(Widths{12, 12});
     // Beside the executable: truncated.
-    const std::string beside =
-        t.write("bin/prom/polardot_cos_a12_c12.hex", good.substr(0, good.size() - 4 * 100));
+    const std::string beside = t.write("bin/prom/polardot_cos_a12_c12.hex",
+                                       good.substr(0, good.size() - std::size_t{4} * 100));
     Run r = run(t, "--random 10", "", moved.c_str());
     CHECK(r.status == 2);
     CHECK(r.err == "polardot-sim: PROM table " + beside +
                        ": has 924 words, a table for ANGLE_W=12 COS_W=12 has 1024 (truncated?); "
-                       "run `make prom` to regenerate rtl/prom/*.hex and rebuild (the build copies "
+                       "run 'make prom' to regenerate rtl/prom/*.hex and rebuild (the build copies "
                        "them to build/prom/)\n");
     // Through --prom-dir: the 8/8 table under the 12/12 name.
     const std::string other =

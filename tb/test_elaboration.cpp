@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The blocks' contract at elaboration (rtl/polardot_check.v): every
 // parameter outside its supported range, and an empty table name, stops
 // Verilator, Icarus and Yosys with a message naming it; a missing table

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The cost study's blocks (docs/hardware.md): every formula's bit-exact
 // model against real arithmetic, and every Verilated block against its
 // model, result by result, under stalls and reset, with its latency and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Unit tests of the golden pieces: table, fold, combine, rounding, the
 // reference formulas (with the Ikedo erratum) and the accuracy bound.
 #include <catch2/catch.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The hostile-input catalogue of docs/reliability.md: every row is run here,
 // its exit status and message checked, and the directory it ran in checked
 // for leftovers (no output file, no temporary file).  The table below is the
@@ -271,13 +272,13 @@ std::vector<Case> cases() {
          "",
          2,
          "polardot-sim: --trace-to must be after --trace-from"},
-        {"unknown option",
+        {"mistyped option",
          Tool::sim,
          {{"in.csv", kGood}},
-         "in.csv --frobnicate",
+         "--unit deg --input in.csv",
          "",
          2,
-         "The following argument was not expected: --frobnicate"},
+         "polardot-sim: unknown option --unit; did you mean --units?"},
         {"unknown unit",
          Tool::sim,
          {{"in.csv", kGood}},
@@ -384,6 +385,49 @@ std::vector<Case> cases() {
          1,
          "polardot-prom: t.hex differs from a fresh table for ANGLE_W=12 COS_W=12; run 'make prom' "
          "to regenerate it"},
+        {"units header disagreeing with --units",
+         Tool::sim,
+         {{"in.csv", "alpha_n_deg,beta_n_deg,alpha_l_deg,beta_l_deg\n90,0,45,0\n"}},
+         "--units code in.csv -o out.csv",
+         "",
+         2,
+         "polardot-sim: in.csv:1: the header declares units deg (alpha_n_deg,...) but --units code "
+         "was given; drop --units or make them agree"},
+        {"units header mixing units",
+         Tool::sim,
+         {{"in.csv", "alpha_n_deg,beta_n_rad,alpha_l_deg,beta_l_deg\n0,0,0,0\n"}},
+         "in.csv -o out.csv",
+         "",
+         2,
+         "polardot-sim: in.csv:1: the header mixes units: alpha_n_deg and beta_n_rad"},
+        {"degrees read as codes (accepted, with a warning)",
+         Tool::sim,
+         {{"in.csv",
+           "0,0,45,90\n30,0,45,90\n60,0,45,90\n90,0,45,90\n120,0,45,90\n150,0,45,"
+           "90\n180,0,45,90\n210,0,45,90\n"}},
+         "in.csv -o out.csv",
+         "",
+         0,
+         "polardot-sim: warning: in.csv: all 8 vectors lie in 0..360; if these are degrees, run "
+         "with --units deg (or name the columns alpha_n_deg,beta_n_deg,alpha_l_deg,beta_l_deg)"},
+        {"--prom-dir without the table",
+         Tool::sim,
+         {{"p/keep", ""}},
+         "--random 5 --prom-dir p",
+         "",
+         2,
+         "polardot-sim: --prom-dir p has no PROM table polardot_cos_a12_c12.hex (for ANGLE_W=12 "
+         "COS_W=12); run 'make prom' to regenerate rtl/prom/*.hex and rebuild (the build copies "
+         "them to build/prom/)"},
+        {"a truncated PROM table",
+         Tool::sim,
+         {{"p/polardot_cos_a12_c12.hex", "// two words\nfff\nfff\n"}},
+         "--random 5 --prom-dir p",
+         "",
+         2,
+         "polardot-sim: PROM table p/polardot_cos_a12_c12.hex: has 2 words, a table for ANGLE_W=12 "
+         "COS_W=12 has 1024 (truncated?); run 'make prom' to regenerate rtl/prom/*.hex and rebuild "
+         "(the build copies them to build/prom/)"},
     };
 }
 
@@ -410,15 +454,7 @@ const char* tool_name(Tool t) {
     return "";
 }
 
-std::string listing(const std::string& dir) {
-    std::string s;
-    if (FILE* p = ::popen(("cd '" + dir + "' && find . -mindepth 1 | sort").c_str(), "r")) {
-        char buf[512];
-        while (std::fgets(buf, sizeof buf, p)) s += buf;
-        ::pclose(p);
-    }
-    return s;
-}
+using polardot::tb::listing;
 
 // The markdown row of a case, as docs/reliability.md shows it.
 std::string row(std::size_t n, const Case& c) {

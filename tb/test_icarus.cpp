@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Icarus Verilog as a second simulator: the Verilog testbench
 // tb/icarus/tb_polardot.v drives each design (same RTL files, untouched)
 // with gaps and back-pressure; every result must equal the golden model,

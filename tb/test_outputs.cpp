@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Where results go (docs/reliability.md, "Where results go"): the output
 // layer (golden/src/output_file.cpp) on its own, and every program and
 // output flag run against a symbolic link, a device, a FIFO with a reader,
@@ -28,29 +29,10 @@
 
 namespace {
 
+using polardot::tb::listing;
 using polardot::tb::read_file;
 using polardot::tb::run_shell;
-
-struct TempDir {
-    std::string path;
-    TempDir() {
-        char tmpl[] = "/tmp/polardot-outputs-XXXXXX";
-        path = ::mkdtemp(tmpl);
-    }
-    ~TempDir() { std::system(("rm -rf '" + path + "'").c_str()); }
-    std::string operator/(const std::string& name) const { return path + "/" + name; }
-};
-
-// The names in a directory, one a line, sorted (temporaries included).
-std::string listing(const std::string& dir) {
-    std::string s;
-    if (FILE* p = ::popen(("cd '" + dir + "' && find . -mindepth 1 | sort").c_str(), "r")) {
-        char buf[512];
-        while (std::fgets(buf, sizeof buf, p)) s += buf;
-        ::pclose(p);
-    }
-    return s;
-}
+using polardot::tb::TempDir;
 
 bool is_char_device(const std::string& path) {
     struct stat st {};

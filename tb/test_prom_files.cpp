@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The committed PROM tables equal a fresh regeneration from table_word().
 #include <catch2/catch.hpp>
 

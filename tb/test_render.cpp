@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // polardot-render: the image through the RTL is the golden model's bit for
 // bit, close to double precision, and its inputs are checked.
 #include <catch2/catch.hpp>

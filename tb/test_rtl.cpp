@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The Verilated Fig. 2 block against the golden model (every result) and the
 // cycle model (every register, every clock), for three parameter sets.
 #include <catch2/catch.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // TLM-2.0: an initiator drives the loosely timed (golden) and the
 // cycle-accurate (Verilated) targets with the same transactions and checks
 // the results, the annotated delays and the error responses.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // CSV input parsing and result formatting.
 #include <catch2/catch.hpp>
 
@@ -213,10 +214,10 @@ TEST_CASE("prom: the table is checked word by word against the golden model") {
     CHECK(locate_prom(kW, dir) == path);
     CHECK(locate_prom(kW, dir + "/") == path);
     const std::string remedy =
-        "; run `make prom` to regenerate rtl/prom/*.hex and rebuild (the build copies them to "
+        "; run 'make prom' to regenerate rtl/prom/*.hex and rebuild (the build copies them to "
         "build/prom/)";
 
-    write(good.substr(0, good.size() - 4 * 24));  // 24 words short
+    write(good.substr(0, good.size() - std::size_t{4} * 24));  // 24 words short
     CHECK(prom_error(path, kW) == "PROM table " + path +
                                       ": has 1000 words, a table for ANGLE_W=12 COS_W=12 has 1024 "
                                       "(truncated?)" +
@@ -229,7 +230,7 @@ TEST_CASE("prom: the table is checked word by word against the golden model") {
     write(good + "000\n");  // a word too many
     CHECK(prom_error(path, kW).find("more than the 1024 words") != std::string::npos);
     std::string changed = good;
-    changed[changed.find('\n') + 1 + 4 * 5 + 2] = '0';  // word 5: ff0
+    changed[changed.find('\n') + 1 + std::size_t{4} * 5 + 2] = '0';  // word 5: ff0
     write(changed);
     CHECK(prom_error(path, kW).find("line 7: word 5 is '") != std::string::npos);
     CHECK(prom_error(path, kW).find("the golden model's table has 'fff'") != std::string::npos);

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // polardot-verify and polardot-bench: the exhaustive sweep's space, shards,
 // logs, restarts and merge; and that every bench loop gives the golden
 // model's result stream.  The full 12-bit sweep is `make verify-exhaustive`;

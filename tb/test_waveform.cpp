@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The waveforms read back: the signals carry the paper's names, the result
 // register holds at the documented clock what polardot-sim printed, the
 // trace window is honoured, FST (through fst2vcd) says the same, and the

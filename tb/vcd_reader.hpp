@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A small VCD reader for the waveform tests: signal names with their
 // scopes, widths, and the value of a signal at a time.
 #pragma once

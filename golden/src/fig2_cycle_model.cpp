@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "polardot/fig2_cycle_model.hpp"
 
 namespace polardot {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "polardot/prom_hex.hpp"
 
 #include <cstdio>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "polardot/prom_locate.hpp"
 
 #include <sys/stat.h>
@@ -19,7 +20,7 @@ namespace polardot {
 namespace {
 
 const char* const kRemedy =
-    "; run `make prom` to regenerate rtl/prom/*.hex and rebuild (the build copies them to "
+    "; run 'make prom' to regenerate rtl/prom/*.hex and rebuild (the build copies them to "
     "build/prom/)";
 
 std::mutex g_mutex;
@@ -43,10 +44,10 @@ std::string widths_text(const Widths& w) {
 }  // namespace
 
 const char* const kPromLookupHelp =
-    "PROM1's table polardot_cos_a<ANGLE_W>_c<COS_W>.hex is looked for in: --prom-dir DIR "
-    "(must hold it), then $POLARDOT_PROM_DIR, then <dir of this executable>/prom/, then "
-    "<dir of this executable>/../share/polardot/prom/; the first that has it is used, after a "
-    "check against the golden model's table.";
+    "directory holding PROM1's table polardot_cos_a<ANGLE_W>_c<COS_W>.hex (it must be there). "
+    "Without it: $POLARDOT_PROM_DIR, then prom/ beside this executable, then "
+    "../share/polardot/prom/ from it; the first that has the file wins. The table is checked "
+    "against the golden model's before anything runs: missing or different, exit 2.";
 
 std::string executable_dir() {
     std::string buf(4096, '\0');
@@ -61,7 +62,7 @@ std::string executable_dir() {
 std::string locate_prom(const Widths& widths, const std::string& prom_dir_option) {
     const std::string name = prom_hex_name(widths);
     if (!prom_dir_option.empty()) {
-        const std::string path = join(prom_dir_option, name);
+        std::string path = join(prom_dir_option, name);
         if (is_file(path)) return path;
         throw PromError("--prom-dir " + prom_dir_option + " has no PROM table " + name + " (for " +
                         widths_text(widths) + ")" + kRemedy);
@@ -69,14 +70,14 @@ std::string locate_prom(const Widths& widths, const std::string& prom_dir_option
     std::vector<std::string> looked;
     const char* env = std::getenv("POLARDOT_PROM_DIR");
     if (env != nullptr && *env != '\0') {
-        const std::string path = join(env, name);
+        std::string path = join(env, name);
         if (is_file(path)) return path;
         looked.push_back(path + " ($POLARDOT_PROM_DIR)");
     }
     const std::string exe = executable_dir();
     if (!exe.empty()) {
         for (const std::string& dir : {join(exe, "prom"), join(exe, "../share/polardot/prom")}) {
-            const std::string path = join(dir, name);
+            std::string path = join(dir, name);
             if (is_file(path)) return path;
             looked.push_back(path);
         }

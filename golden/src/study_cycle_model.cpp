@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "polardot/study_cycle_model.hpp"
 
 #include <sstream>

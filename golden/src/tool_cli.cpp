@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "polardot/tool_cli.hpp"
 
 #include <algorithm>
@@ -108,8 +109,7 @@ int parse_command_line(CLI::App& app, int argc, char** argv, const std::string& 
 }
 
 CLI::Option* add_prom_dir_option(CLI::App& app, std::string& dir) {
-    return app.add_option("--prom-dir", dir,
-                          std::string("directory holding PROM1's table. ") + kPromLookupHelp);
+    return app.add_option("--prom-dir", dir, kPromLookupHelp);
 }
 
 }  // namespace polardot

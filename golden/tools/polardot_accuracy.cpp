@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // polardot-accuracy: the golden model's error against double precision,
 // exhaustive, random, or over the saturated neighbourhoods (docs/accuracy.md).
 #include <CLI/CLI.hpp>

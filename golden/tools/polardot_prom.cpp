@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // polardot-prom: writes PROM1's $readmemh file from table_word(), the same
 // function the golden model builds its table with.
 #include <CLI/CLI.hpp>

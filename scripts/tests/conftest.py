@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # pytest: the scripts under test are plain files in scripts/, not a package.
 import os
 import sys

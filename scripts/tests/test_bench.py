@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """scripts/bench.py: verdicts against the spread of the runs, the page and
 the README summary rendered from saved data (no measurement runs here)."""
 import copy
@@ -151,3 +152,26 @@ def test_page_and_readme_block_from_saved_json(tmp_path):
 
 if __name__ == "__main__":
     sys.exit(pytest.main([__file__]))
+
+
+def test_main_keeps_its_figures_and_the_page_renders_again_from_them(tmp_path, monkeypatch):
+    """make bench's flow with the measurements replaced by saved figures:
+    the JSON it writes renders the very page it wrote."""
+    d = data()
+    monkeypatch.setattr(bench, "machine", lambda: d["machine"])
+    monkeypatch.setattr(bench, "tools", lambda: d["tools"])
+    monkeypatch.setattr(bench, "bench_main", lambda build, args, tmp: (d["figures"], d["trace_sizes"]))
+    monkeypatch.setattr(bench, "bench_user_tools", lambda build, args: d["user_tools"])
+    monkeypatch.setattr(bench, "bench_icarus", lambda build, args, tmp: d["icarus"])
+    monkeypatch.setattr(bench, "bench_variants", lambda build, args: d["variants"])
+    page, saved = tmp_path / "performance.md", tmp_path / "performance.json"
+    monkeypatch.setattr(sys, "argv", ["bench.py", "--out", str(page), "--json", str(saved)])
+    bench.main()
+    first = page.read_text()
+    kept = json.loads(saved.read_text())
+    assert kept["figures"]["golden"]["min"] == d["figures"]["golden"]["min"]
+    assert "verify" not in kept  # docs/verify-exhaustive.json keeps that record
+    page.unlink()
+    monkeypatch.setattr(sys, "argv", ["bench.py", "--out", str(page), "--render-from", str(saved)])
+    bench.main()
+    assert page.read_text() == first

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """scripts/docs.py: generated blocks found, replaced, checked; the README's
 example commands recognized."""
 import os

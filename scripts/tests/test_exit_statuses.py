@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The README's exit-status table: it names every program the build makes,
 and the statuses it states are the ones the programs return (the cheap
 cases: 0 for --help, 2 for an unknown option or a bad input, 1 where a

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The Makefile and setup-deps.sh: make clean removes every build directory
 the targets and scripts create; the README's package list is the script's."""
 import os
@@ -75,3 +76,20 @@ def test_docs_renders_the_picture_make_render_makes():
     with open(os.path.join(ROOT, "Makefile")) as f:
         args = re.search(r"^RENDER_ARGS \?= (.*)$", f.read(), re.M).group(1).split()
     assert args == docs.RENDER_ARGS
+
+
+def test_citation_and_changelog_carry_the_project_version():
+    with open(os.path.join(ROOT, "CMakeLists.txt")) as f:
+        version = re.search(r"project\(polardot VERSION (\S+)", f.read()).group(1)
+    with open(os.path.join(ROOT, "CITATION.cff")) as f:
+        cff = f.read()
+    assert re.search(r"^cff-version: 1\.2\.0$", cff, re.M)
+    assert re.search(r"^version: %s$" % re.escape(version), cff, re.M)
+    for key in ("message", "title", "authors", "license", "references"):
+        assert re.search(r"^%s:" % key, cff, re.M), key
+    with open(os.path.join(ROOT, "CHANGELOG.md")) as f:
+        assert "## [%s]" % version in f.read()
+    with open(os.path.join(ROOT, "README.md")) as f:
+        assert "version %s" % version in f.read()
+    with open(os.path.join(ROOT, "LICENSE")) as f:
+        assert "Apache License" in f.read(200)

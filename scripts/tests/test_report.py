@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """scripts/report.py: the committed docs/hardware.md read back, the README
 summary made from it, and --check failing on a changed cell count."""
 import csv

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 `default_nettype none
 // tb_mul: polardot_mul against a_i * b_i on every operand pair, for one
 // A_W, B_W and CHUNKS (REG = 0: combinational), for tb/test_elaboration.cpp.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 `timescale 1ns / 1ns
 `default_nettype none
 // tb_polardot: an Icarus Verilog testbench (no C++) for polardot_fig2,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 `default_nettype none
 // tb_rom: polardot_rom loading its table, for tb/test_elaboration.cpp (Icarus,
 // and Verilator --binary).  It reads words 0 and 1 of the table the ROM

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Accuracy sweeps of the golden model against double precision: exhaustive,
 // random, and over the neighbourhoods where a PROM word saturates.
 #pragma once

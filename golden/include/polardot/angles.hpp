@@ -1,4 +1,5 @@
-// Angle codes from degrees and radians (SPEC section 2, CLI input).
+// SPDX-License-Identifier: Apache-2.0
+// Angle codes from degrees and radians (docs/formats.md, "Angles").
 #pragma once
 
 #include <cstdint>

@@ -1,4 +1,5 @@
-// The PROM1 quarter-wave cosine table and the quadrant fold (SPEC section 2).
+// SPDX-License-Identifier: Apache-2.0
+// The PROM1 quarter-wave cosine table and the quadrant fold (docs/formats.md).
 #pragma once
 
 #include <cstdint>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Cycle model of polardot_fig2: the same registers, the same next-state
 // logic, one call per rising clock edge.  Given the same inputs it predicts
 // RG1..RG7, the handshake signals and the output on every clock.

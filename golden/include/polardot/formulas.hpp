@@ -1,6 +1,7 @@
+// SPDX-License-Identifier: Apache-2.0
 // Bit-exact models of every formula of the cost study (docs/hardware.md):
 // (1) Cartesian, (2) Kim et al., (3) Ikedo corrected, (5) product to sum and
-// (7) the paper's, each with the PROM1 table of SPEC section 2, exact
+// (7) the paper's, each with the PROM1 table of docs/formats.md, exact
 // integer arithmetic and one final rounding (round half up), as the RTL
 // blocks polardot_cart, polardot_kim, polardot_ikedo, polardot_pts and
 // polardot_paper / polardot_fig2 / polardot_pipe compute them.

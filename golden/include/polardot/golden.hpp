@@ -1,4 +1,5 @@
-// The functional golden model of the bit-exact contract (SPEC section 2).
+// SPDX-License-Identifier: Apache-2.0
+// The functional golden model of the bit-exact contract (docs/formats.md).
 #pragma once
 
 #include <cstdint>

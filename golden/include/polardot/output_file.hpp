@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The one output layer of every polardot tool (docs/formats.md, "Files a
 // tool writes").
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Cycle model of polardot_pipe (one result per clock): the same registers
 // and stage enables as rtl/polardot_pipe.v, one call per rising edge.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The text of PROM1's $readmemh file, from table_word().
 #pragma once
 

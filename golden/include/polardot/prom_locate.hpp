@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Finding PROM1's table at run time, and checking it before a simulation.
 //
 // The Verilated blocks load PROM1 with $readmemh from the path in the
@@ -49,7 +50,7 @@ std::string prom_table(const Widths& widths);
 // The plusarg that points a Verilated model at the table.
 std::string prom_plusarg(const std::string& path);
 
-// One paragraph for a tool's --help: the lookup order.
+// The help of --prom-dir: the lookup order.
 extern const char* const kPromLookupHelp;
 
 }  // namespace polardot

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Double-precision references: the exact dot product of quantized angles, and
 // the formulas of the paper and its references, in real arithmetic.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Cycle model of the cost study's polar blocks (polardot_kim, polardot_ikedo,
 // polardot_pts, polardot_paper, polardot_paper_fast): the registers of the
 // shared shell, rtl/polardot_lookups.v (either mode) and

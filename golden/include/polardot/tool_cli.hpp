@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What every polardot tool's command line shares: --version from the one
 // project version (CMakeLists.txt, project(VERSION)), an unknown option
 // named with the nearest valid one, --prom-dir, and the exit statuses

@@ -1,4 +1,5 @@
-// Widths: the two parameters of the bit-exact contract (SPEC section 2).
+// SPDX-License-Identifier: Apache-2.0
+// Widths: the two parameters of the bit-exact contract (docs/formats.md).
 #pragma once
 
 #include <cstdint>

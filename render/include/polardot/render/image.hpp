@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // 8-bit RGB images written as PNG, and grey-scale PNG bump maps read, with
 // Debian's libpng.
 #pragma once

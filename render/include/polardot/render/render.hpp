@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // polardot-render: a scene whose normals are polar angle codes, perturbed by
 // a bump map by adding to the angles (Kim et al.'s angular perturbation),
 // shaded with dot products from the simulated hardware (docs/render.md).

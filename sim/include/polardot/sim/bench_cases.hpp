@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The measurements of polardot-bench (docs/performance.md), as templates
 // over the Verilated class so that every build of a block (trace formats,
 // Verilator option variants) is timed by the same code.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The figures of polardot-bench: a rate per repetition, the median of
 // them, and the fingerprint of the results (no Verilator here, so the
 // timing code and the golden model's figure build without a model).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The loops polardot-bench times and polardot-verify runs.
 //
 // bare_loop: the practical limit of a Verilated block, with nothing but the

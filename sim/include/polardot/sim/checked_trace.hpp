@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Waveform writers that report their write errors (docs/reliability.md).
 //
 // Verilator's VCD and FST writers do not: on a full disk its VCD writer

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The command line shared by polardot-sim (C++) and polardot-sim-sc
 // (SystemC): options, their checks, and reading every vector up front.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The exhaustive verification of polardot-verify (docs/performance.md):
 // the input space, its split into units and shards, and the shard logs that
 // make a run restartable and let shards from many machines merge into one

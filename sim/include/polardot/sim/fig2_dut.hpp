@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // BlockDut: the pins and registers of a Verilated polardot_fig2 or
 // polardot_pipe, for run_stream().  VModel is the Verilated class (any
 // ANGLE_W / COS_W build); Design says which block it is and how to read its

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The Verilated C++ builds of polardot_fig2 and polardot_pipe (see
 // CMakeLists.txt): one class per block and parameter set, each with its root
 // structure for the register probe.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The Verilated blocks of the cost study (polardot_kim, polardot_ikedo,
 // polardot_pts, polardot_paper, polardot_paper_fast, polardot_cart) for
 // run_stream(): results checked against the formula's bit-exact model on

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // ScBench: the SystemC testbench of a Verilated (--sc) polardot_fig2 or
 // polardot_pipe (Design: Fig2Design or PipeDesign).
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The SystemC (--sc) builds of polardot_fig2 and polardot_pipe (see
 // CMakeLists.txt), each with its root structure for the register probe.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Scoreboard: expected results from the golden model in a queue, compared
 // bit for bit as each output appears, with the error against double precision.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Stimulus: corner vectors, seeded random vectors, and stall patterns.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // run_stream: drives a block through valid/ready with optional input gaps,
 // output back-pressure and a reset, checks every result on a scoreboard and,
 // when a cycle model is given, compares every register on every clock.

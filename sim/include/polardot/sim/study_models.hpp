@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The Verilated C++ builds of the cost study's blocks (see CMakeLists.txt,
 // polardot_verilate_study): one class per block, mode and parameter set.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The run summary polardot-sim prints on standard error.
 #pragma once
 

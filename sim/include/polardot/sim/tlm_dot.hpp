@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // TLM-2.0 models of the dot-product block, for virtual platforms.
 //
 // A target with a simple_target_socket.  b_transport() takes a generic

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The clocks a waveform dump covers: [from_clock, to_clock).
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Reading angle vectors from CSV and writing results as CSV.
 #pragma once
 
