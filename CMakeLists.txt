@@ -470,7 +470,9 @@ if(BUILD_TESTING)
            COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/fuzz.sh 15 ${CMAKE_BINARY_DIR}/fuzz)
   set_tests_properties(fuzz.smoke_15s_per_target PROPERTIES TIMEOUT 600)
   add_test(NAME lint.clang_tidy COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/clang-tidy.sh ${CMAKE_BINARY_DIR})
-  set_tests_properties(lint.clang_tidy PROPERTIES TIMEOUT 900)
+  # Label "long": the longest test by far (634 s of a 2-core run),
+  # run by `make tidy` after `make test` (.ci/run), not by `make test`.
+  set_tests_properties(lint.clang_tidy PROPERTIES TIMEOUT 1500 LABELS long)
   # The cost study's report on a reduced set: three blocks without place and
   # route, 10^6 random vectors; the committed docs/hardware.md must agree
   # with it where the results are deterministic.

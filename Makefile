@@ -8,7 +8,7 @@ PROM    := $(BUILD)/polardot-prom
 SEED    ?= 1
 RANDOM_VECTORS ?= 100000
 
-.PHONY: help deps configure build test test-sanitize fuzz formal soak sim sim-sc wave wave-fst wave-png prom lint synth report render bench verify-exhaustive docs docs-check clean
+.PHONY: help deps configure build test tidy test-sanitize fuzz formal soak sim sim-sc wave wave-fst wave-png prom lint synth report render bench verify-exhaustive docs docs-check clean
 
 help:
 	@echo "polardot make targets:"
@@ -19,7 +19,8 @@ help:
 	@echo "  make formal  bounded proofs of the handshakes, FORMAL_DEPTH=$(FORMAL_DEPTH) clocks (Yosys sat)"
 	@echo "  make soak    10^7 vectors through each design under bursty stalls (SOAK_VECTORS=...)"
 	@echo "  make sim-sc  the same stream through the SystemC bench (sc_clock, driver and monitor threads)"
-	@echo "  make test    build and run every test (CTest: Catch2, SystemC, lint, synthesis check)"
+	@echo "  make test    build and run every test but the long ones (CTest: Catch2, SystemC, lint, synthesis check)"
+	@echo "  make tidy    the long tests: clang-tidy on every C++ file (the longest; CI runs it after make test)"
 	@echo "  make wave    short stream with stalls traced to $(BUILD)/wave.vcd, opened in GTKWave"
 	@echo "               with the Fig. 2 view (rtl/polardot_fig2.gtkw) when a display is there"
 	@echo "  make wave-fst  the same as FST"
@@ -54,7 +55,11 @@ build: configure
 	cmake --build $(BUILD) -j $(JOBS)
 
 test: build
-	cd $(BUILD) && ctest -j $(JOBS) --output-on-failure
+	cd $(BUILD) && ctest -j $(JOBS) --output-on-failure -LE long
+
+# The tests labelled long (CMakeLists.txt): clang-tidy on every C++ file.
+tidy: build
+	cd $(BUILD) && ctest -j $(JOBS) --output-on-failure -L long
 
 sim: build
 	$(SIM) --corners --random $(RANDOM_VECTORS) --seed $(SEED) \
