@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace polardot::tb {
 
@@ -34,6 +35,21 @@ inline std::string read_file(const std::string& path) {
 inline int run_shell(const std::string& cmd) {
     const int raw = std::system(cmd.c_str());
     return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+}
+
+// The rows of a catalogue that the page at doc_path does not show as whole
+// lines (empty: all there); POLARDOT_PRINT_TABLE=1 prints every row, to
+// paste into the page.
+inline std::vector<std::string> rows_missing_from(const std::string& doc_path,
+                                                  const std::vector<std::string>& rows) {
+    const std::string doc = read_file(doc_path);
+    const bool print = std::getenv("POLARDOT_PRINT_TABLE") != nullptr;
+    std::vector<std::string> missing;
+    for (const std::string& r : rows) {
+        if (print) std::printf("%s\n", r.c_str());
+        if (doc.find(r + "\n") == std::string::npos) missing.push_back(r);
+    }
+    return missing;
 }
 
 // A fresh directory under /tmp, removed with everything in it.

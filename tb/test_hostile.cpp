@@ -507,12 +507,9 @@ TEST_CASE("hostile inputs: exit status, exact message, nothing left behind") {
 
 TEST_CASE("hostile inputs: docs/reliability.md shows every row as it is tested") {
     const auto all = cases();
-    const std::string doc = polardot::tb::read_file(POLARDOT_RELIABILITY_DOC);
-    const bool print = std::getenv("POLARDOT_PRINT_TABLE") != nullptr;
-    for (std::size_t n = 0; n < all.size(); ++n) {
-        const std::string r = row(n + 1, all[n]);
-        if (print) std::cout << r << '\n';
-        CAPTURE(r);
-        CHECK(doc.find(r + "\n") != std::string::npos);
-    }
+    std::vector<std::string> rows;
+    for (std::size_t n = 0; n < all.size(); ++n) rows.push_back(row(n + 1, all[n]));
+    const auto missing = polardot::tb::rows_missing_from(POLARDOT_RELIABILITY_DOC, rows);
+    CAPTURE(missing);
+    CHECK(missing.empty());
 }
