@@ -57,25 +57,36 @@ module polardot_rom #(
   // Path given by the plusarg: 1024 characters, 8 bits each (Verilog-2005
   // has no string type; the text sits right-aligned, NUL-padded on the left).
   localparam integer PathBits = 8 * 1024;
+  // A table that cannot be opened stops the simulation.  Verilator: the
+  // message, then $stop, which aborts the run; not $fatal, which would give
+  // every model VerilatedScope objects, and those hang in their destructors
+  // when two models live in one process (Verilator 5.006).  Elsewhere
+  // (Icarus): $fatal, exit status 1.
+`ifdef VERILATOR
+`define POLARDOT_ROM_STOP(text, path) begin $display(text, path); $stop; end
+`else
+`define POLARDOT_ROM_STOP(text, path) $fatal(1, text, path);
+`endif
   reg     [PathBits-1:0] prom_path;
   integer                prom_fd;
   initial begin
     if ($value$plusargs("polardot_prom=%s", prom_path)) begin
       prom_fd = $fopen(prom_path, "r");
       if (prom_fd == 0)
-        $fatal(1, "polardot_rom: cannot open the PROM table '%0s' given by +polardot_prom=; the path is wrong",
-               prom_path);
+        `POLARDOT_ROM_STOP("polardot_rom: cannot open the PROM table '%0s' given by +polardot_prom=; the path is wrong",
+                           prom_path)
       $fclose(prom_fd);
       $readmemh(prom_path, mem);
     end else begin
       prom_fd = $fopen(MEM_FILE, "r");
       if (prom_fd == 0)
-        $fatal(1, "polardot_rom: cannot open the PROM table '%0s' (MEM_FILE); `make prom` regenerates the tables",
-               MEM_FILE);
+        `POLARDOT_ROM_STOP("polardot_rom: cannot open the PROM table '%0s' (MEM_FILE); `make prom` regenerates the tables",
+                           MEM_FILE)
       $fclose(prom_fd);
       $readmemh(MEM_FILE, mem);
     end
   end
+`undef POLARDOT_ROM_STOP
 `endif
 
   always @(posedge clk_i) begin

@@ -65,15 +65,7 @@ public:
 
     // A trace not closed by close_trace() is abandoned: its temporary is
     // removed and nothing appears under its name.
-    // The model's scopes (rtl/polardot_rom.v's $fatal gives it some) leave
-    // the thread's context when destroyed (Verilator's ~VerilatedScope): make
-    // that this harness's context, which outlives them, not that of a
-    // harness built later and perhaps destroyed already (a freed context:
-    // the destructor then hangs on its mutex).
-    ~Harness() {
-        Verilated::threadContextp(context_.get());
-        model_->final();
-    }
+    ~Harness() { model_->final(); }
 
     VModel& top() { return *model_; }
     const VModel& top() const { return *model_; }
