@@ -20,7 +20,6 @@
 #include "polardot/tool_cli.hpp"
 
 int main(int argc, char** argv) {
-    polardot::check_standard_output_at_exit("polardot-render");
     using namespace polardot::render;
     CLI::App app{
         "polardot-render: a bump-mapped scene shaded through the simulated hardware.\n"

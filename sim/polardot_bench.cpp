@@ -11,7 +11,6 @@
 #include <string>
 #include <vector>
 
-#include "polardot/output_file.hpp"
 #include "polardot/prom_locate.hpp"
 #include "polardot/sim/bench_cases.hpp"
 #include "polardot/sim/fig2_models.hpp"
@@ -25,7 +24,6 @@ constexpr polardot::Widths kWidths{12, 12};
 }  // namespace
 
 int main(int argc, char** argv) {
-    polardot::check_standard_output_at_exit("polardot-bench");
     CLI::App app{
         "polardot-bench: results per second of the golden model and of the Verilated blocks\n"
         "(ANGLE_W=12, COS_W=12), bare and checked, with and without waveforms, on 1..N "

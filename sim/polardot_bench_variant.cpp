@@ -10,7 +10,6 @@
 #include <string>
 #include <vector>
 
-#include "polardot/output_file.hpp"
 #include "polardot/prom_locate.hpp"
 #include "polardot/sim/bench_cases.hpp"
 #include "polardot/tool_cli.hpp"
@@ -22,7 +21,6 @@ constexpr polardot::Widths kWidths{12, 12};
 }  // namespace
 
 int main(int argc, char** argv) {
-    polardot::check_standard_output_at_exit("polardot-bench-variant");
     CLI::App app{
         "polardot-bench-variant: the pipelined block (12/12) built as " POLARDOT_VARIANT_NAME
         "\n(the options are listed in bench-variants.txt in the build directory),\n"

@@ -9,7 +9,6 @@
 
 #include "polardot/fig2_cycle_model.hpp"
 #include "polardot/golden.hpp"
-#include "polardot/output_file.hpp"
 #include "polardot/prom_locate.hpp"
 #include "polardot/sim/cli.hpp"
 #include "polardot/sim/fig2_dut.hpp"
@@ -46,7 +45,6 @@ int run(const polardot::sim::SimOptions& o, std::vector<polardot::AngleVector> v
 }  // namespace
 
 int main(int argc, char** argv) {
-    polardot::check_standard_output_at_exit("polardot-sim");
     CLI::App app{
         "polardot-sim: run angle vectors through a Verilated block (ANGLE_W=12, COS_W=12):\n"
         "the paper's Fig. 2 (--design seq) or the pipelined one (--design pipe),\nand check every "

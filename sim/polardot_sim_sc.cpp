@@ -11,7 +11,6 @@
 
 #include "polardot/fig2_cycle_model.hpp"
 #include "polardot/golden.hpp"
-#include "polardot/output_file.hpp"
 #include "polardot/prom_locate.hpp"
 #include "polardot/sim/cli.hpp"
 #include "polardot/sim/sc_bench.hpp"
@@ -54,7 +53,6 @@ int run(const polardot::sim::SimOptions& o, std::vector<polardot::AngleVector> v
 }  // namespace
 
 int sc_main(int argc, char** argv) {
-    polardot::check_standard_output_at_exit("polardot-sim-sc");
     // The RTL is Verilated with a 1 ns time precision; SystemC must agree.
     sc_core::sc_set_time_resolution(1, sc_core::SC_NS);
     // Standard output may carry the result CSV: no kernel chatter there (the

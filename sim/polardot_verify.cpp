@@ -289,7 +289,6 @@ int run_shard(const VerifyOptions& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    polardot::check_standard_output_at_exit("polardot-verify");
     CLI::App app{
         "polardot-verify: the pipelined block against the golden model on every distinct input:\n"
         "all 2^(3*ANGLE_W) (alpha_n, alpha_l, beta_n - beta_l), after a test of SUM3 on every\n"

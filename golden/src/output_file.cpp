@@ -428,23 +428,24 @@ void OutputByName::commit(const std::string& incomplete_reason) {
 
 // ---------------------------------------------------------------- standard output
 namespace {
-const char* g_program = "polardot";
+std::string g_program = "polardot";  // the name the exit-time check prints
 extern "C" void check_standard_output() {
     std::cout.flush();
     const bool failed = std::fflush(stdout) != 0 || std::ferror(stdout) || !std::cout;
     if (failed) {
         const int err = errno != 0 ? errno : EIO;
-        std::fprintf(stderr, "%s: cannot write standard output: %s\n", g_program,
+        std::fprintf(stderr, "%s: cannot write standard output: %s\n", g_program.c_str(),
                      std::strerror(err));
         std::_Exit(2);
     }
 }
 }  // namespace
 
-void check_standard_output_at_exit(const char* program) {
+void check_standard_output_at_exit(const std::string& program) {
     install_signal_handlers();
     g_program = program;
-    std::atexit(check_standard_output);
+    static const bool registered = std::atexit(check_standard_output) == 0;
+    (void)registered;
 }
 
 }  // namespace polardot

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <vector>
 
+#include "polardot/output_file.hpp"
 #include "polardot/prom_locate.hpp"
 
 #ifndef POLARDOT_VERSION
@@ -94,6 +95,7 @@ std::string unknown_option_message(const CLI::App& app, int argc, const char* co
 }
 
 int parse_command_line(CLI::App& app, int argc, char** argv, const std::string& program) {
+    check_standard_output_at_exit(program);
     app.set_version_flag("--version", program + " " + project_version(),
                          "print the program's name and version and exit");
     if (const std::string why = unknown_option_message(app, argc, argv); !why.empty()) {

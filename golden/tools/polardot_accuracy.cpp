@@ -12,7 +12,6 @@
 #include <vector>
 
 #include "polardot/accuracy.hpp"
-#include "polardot/output_file.hpp"
 #include "polardot/tool_cli.hpp"
 #include "polardot/widths.hpp"
 
@@ -29,7 +28,6 @@ void print(const std::string& formula, const char* what, const polardot::Widths&
 }  // namespace
 
 int main(int argc, char** argv) {
-    polardot::check_standard_output_at_exit("polardot-accuracy");
     CLI::App app{
         "polardot-accuracy: worst and RMS error of the bit-exact result against the exact dot "
         "product\nof the quantized angles, in LSB (2^-COS_W)."};

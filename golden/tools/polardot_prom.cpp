@@ -13,7 +13,6 @@
 #include "polardot/widths.hpp"
 
 int main(int argc, char** argv) {
-    polardot::check_standard_output_at_exit("polardot-prom");
     CLI::App app{
         "polardot-prom: write the quarter-wave cosine table that PROM1 loads with $readmemh.\n"
         "Word r is min(round(2^COS_W cos(2 pi r / 2^ANGLE_W)), 2^COS_W - 1), r < 2^(ANGLE_W-2)."};

@@ -136,7 +136,8 @@ void untrack_temporary(const std::string& temp);
 
 // Checks, at exit, that everything written to standard output with printf
 // or std::cout reached it: otherwise prints "PROGRAM: cannot write standard
-// output: REASON" and ends with status 2.  Call once at the start of main.
-void check_standard_output_at_exit(const char* program);
+// output: REASON" and ends with status 2.  parse_command_line()
+// (tool_cli.hpp) calls it for every tool; registered once, the name kept.
+void check_standard_output_at_exit(const std::string& program);
 
 }  // namespace polardot

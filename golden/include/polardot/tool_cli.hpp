@@ -22,7 +22,8 @@ const char* project_version();
 std::string unknown_option_message(const CLI::App& app, int argc, const char* const* argv);
 
 // Adds --version ("<program> <version>"), checks argv with
-// unknown_option_message(), then parses.  Returns -1 when the tool should
+// unknown_option_message(), checks standard output at exit
+// (check_standard_output_at_exit()), then parses.  Returns -1 when the tool should
 // go on, else the exit status: 0 after --help or --version, 2 on an
 // unknown option or a parse error (the message is on standard error,
 // prefixed with the program name for an unknown option).
