@@ -46,8 +46,10 @@ help:
 deps:
 	@bash scripts/setup-deps.sh
 
+# The builds are the presets of CMakePresets.json: release here, sanitize
+# (test-sanitize) and fuzz (scripts/fuzz.sh); BUILD moves the directory.
 $(BUILD)/CMakeCache.txt:
-	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
+	cmake --preset release -B $(BUILD)
 
 configure: deps $(BUILD)/CMakeCache.txt
 
@@ -75,8 +77,7 @@ sim-sc: build
 # models) built with AddressSanitizer and UndefinedBehaviorSanitizer.
 SAN_BUILD ?= build-sanitize
 test-sanitize: deps
-	@test -f $(SAN_BUILD)/CMakeCache.txt || \
-	  cmake -S . -B $(SAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPOLARDOT_SANITIZE=ON
+	@test -f $(SAN_BUILD)/CMakeCache.txt || cmake --preset sanitize -B $(SAN_BUILD)
 	cmake --build $(SAN_BUILD) -j $(JOBS)
 	cd $(SAN_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
@@ -109,7 +110,7 @@ wave-png: build
 
 prom: configure
 	cmake --build $(BUILD) --target polardot-prom -j $(JOBS)
-	@for set in 12:12 8:8 10:14; do \
+	@for set in $$(python3 scripts/blocks.py width-sets); do \
 	  a=$${set%%:*}; c=$${set##*:}; \
 	  f=rtl/prom/$$($(PROM) --angle-w $$a --cos-w $$c --name); \
 	  $(PROM) --angle-w $$a --cos-w $$c -o $$f && echo "wrote $$f"; \

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // The README's TLM-2.0 example, built and run by the tests: an initiator
 // asks the loosely timed target for one dot product.
-#include "polardot/sim/tlm_dot.hpp"
+#include "systemc/tlm_dot.hpp"
 
 #include <tlm_utils/simple_initiator_socket.h>
 #include <systemc>

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // libFuzzer target: the option handling of polardot-sim and polardot-sim-sc
-// (sim/src/cli.cpp) and the unknown-option scan (golden/src/tool_cli.cpp).
+// (sim/cli/cli.cpp) and the unknown-option scan (common/src/tool_cli.cpp).
 // The input is split at newlines into argv.
 // Properties: no crash, no undefined behaviour, no exception other than
 // CLI11's parse errors; accepted options satisfy their documented ranges.
@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "polardot/sim/cli.hpp"
+#include "cli/cli.hpp"
 #include "polardot/tool_cli.hpp"
 
 namespace {

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// libFuzzer target: the CSV vector reader (sim/src/vector_io.cpp).
+// libFuzzer target: the CSV vector reader (sim/vectors/vector_io.cpp).
 // The first byte picks the widths, the unit and whether it was given as
 // --units (else the header's, else codes); the rest is the file.
 // Properties: no crash, no undefined behaviour, no exception other than
@@ -13,8 +13,8 @@
 #include <string>
 
 #include "polardot/golden.hpp"
-#include "polardot/sim/scoreboard.hpp"
-#include "polardot/sim/vector_io.hpp"
+#include "check/scoreboard.hpp"
+#include "vectors/vector_io.hpp"
 
 namespace {
 const polardot::Widths kWidths[] = {{12, 12}, {8, 8}, {10, 14}, {3, 2}, {24, 28}};

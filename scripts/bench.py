@@ -13,7 +13,7 @@ same machine at the same time.  What it runs:
   PGO                       the same variant built with -fprofile-generate,
                             trained, rebuilt with -fprofile-use (own build dir)
   polardot-sim(-sc)         the C++ and the SystemC benches as a user runs them
-  Icarus Verilog            tb/icarus/tb_polardot.v on the same vectors as a
+  Icarus Verilog            tb/rtl/icarus/tb_polardot.v on the same vectors as a
                             Verilated run, whose results it must equal
 
 The record of the last `make verify-exhaustive` (docs/verify-exhaustive.json,
@@ -41,7 +41,7 @@ from docs import write_atomic  # noqa: E402  (scripts/docs.py: temporary, fsync,
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 RTL = os.path.join(ROOT, "rtl")
 VERIFY_RECORD = os.path.join(ROOT, "docs", "verify-exhaustive.json")
-# The RTL files tb_polardot.v instantiates (as tb/test_icarus.cpp compiles them).
+# The RTL files tb_polardot.v instantiates (as tb/rtl/test_icarus.cpp compiles them).
 ICARUS_RTL = ["polardot_check", "polardot_rom", "polardot_cos", "polardot_pipereg", "polardot_mul",
               "polardot_combine", "polardot_fig2", "polardot_pipe", "polardot_lookups",
               "polardot_outstage", "polardot_combine_kim", "polardot_combine_ikedo",
@@ -417,7 +417,7 @@ def write_page(path, data):
         % (rs(u["systemc/pipe"]), rs(u["systemc/seq"]),
            ns(u["systemc/pipe"]["median"]), 100 * u["systemc/pipe"]["median"] / bare))
     ic = data["icarus"]
-    add("| Icarus Verilog (vvp) on tb/icarus/tb_polardot.v, same RTL, %d vectors | %s | %s | %s | %.2f%% |"
+    add("| Icarus Verilog (vvp) on tb/rtl/icarus/tb_polardot.v, same RTL, %d vectors | %s | %s | %s | %.2f%% |"
         % (ic["vectors"], rs(ic["icarus"]["pipe"]), rs(ic["icarus"]["seq"]),
            ns(ic["icarus"]["pipe"]["median"]), 100 * ic["icarus"]["pipe"]["median"] / bare))
     add("")
@@ -438,7 +438,7 @@ def write_page(path, data):
         add("Waveform sizes for %d vectors: %s." % (data["trace_vectors"], ", ".join(
             "%s %.1f MB" % (k.replace("bench-", ""), v / 1e6) for k, v in sorted(sizes.items()))))
     add("Every loop's results, folded into one fingerprint, equal the golden model's for the same "
-        "vectors (tb/test_verify.cpp checks it), so no loop measures work the compiler dropped.")
+        "vectors (tb/verify/test_verify.cpp checks it), so no loop measures work the compiler dropped.")
     add("")
 
     add("### Threads: N model instances on N threads")

@@ -8,8 +8,8 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="$(cd "${1:-$root/build}" && pwd)"
 tidy="$(command -v clang-tidy || command -v clang-tidy-14 || true)"
 [ -n "$tidy" ] || { echo "clang-tidy.sh: clang-tidy not found (apt-get install clang-tidy)" >&2; exit 2; }
-mapfile -t files < <(cd "$root" && git ls-files 'golden/*.cpp' 'sim/*.cpp' 'render/*.cpp' 'tb/*.cpp' 'examples/*.cpp' 2>/dev/null \
-  || find golden sim render tb examples -name '*.cpp')
+mapfile -t files < <(cd "$root" && git ls-files 'golden/*.cpp' 'common/*.cpp' 'sim/*.cpp' 'render/*.cpp' 'tb/*.cpp' 'examples/*.cpp' 2>/dev/null \
+  || find golden common sim render tb examples -name '*.cpp')
 jobs="$(nproc 2>/dev/null || echo 2)"
 printf '%s\n' "${files[@]}" | (cd "$root" && xargs -P "$jobs" -n 1 "$tidy" -p "$build" --quiet) \
   > "$build/clang-tidy.log" 2>&1 || { grep -E "warning:|error:" "$build/clang-tidy.log" | sort -u; echo "clang-tidy: findings above (full log $build/clang-tidy.log)"; exit 1; }

@@ -14,8 +14,9 @@ cxx="$(command -v clang++ || command -v clang++-14 || true)"
 cc="$(command -v clang || command -v clang-14 || true)"
 [ -n "$cxx" ] || { echo "fuzz.sh: clang++ not found (apt-get install clang libclang-rt-14-dev)" >&2; exit 2; }
 if [ ! -f "$build/CMakeCache.txt" ]; then
-  CC="$cc" CXX="$cxx" cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DPOLARDOT_FUZZ=ON -DBUILD_TESTING=OFF >"$build.configure.log" 2>&1 \
+  # The "fuzz" preset of CMakePresets.json, in BUILD_DIR, with the clang found here.
+  (cd "$root" && CC="$cc" cmake --preset fuzz -B "$build" -DCMAKE_CXX_COMPILER="$cxx") \
+    >"$build.configure.log" 2>&1 \
     || { cat "$build.configure.log"; exit 2; }
 fi
 cmake --build "$build" --target fuzz_vectors fuzz_options -j "$(nproc 2>/dev/null || echo 2)" >/dev/null

@@ -1,15 +1,14 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
-# verilator --lint-only -Wall on every RTL module, at every parameter set the
-# project builds.  Waivers, if any, live in rtl/lint.vlt with their reasons.
+# verilator --lint-only -Wall on every block of rtl/blocks.json at every width
+# set it supports, and on the shared units (cosine unit, arithmetic at every
+# STAGES x MUL_CHUNKS, ROM, range check).  Waivers, if any, live in
+# rtl/lint.vlt with their reasons.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 rtl="$root/rtl"
-common=("$rtl/polardot_check.v" "$rtl/polardot_rom.v" "$rtl/polardot_cos.v" "$rtl/polardot_pipereg.v" "$rtl/polardot_mul.v"
-        "$rtl/polardot_combine.v")
-# The cost study's shell and arithmetic (docs/hardware.md).
-study=("$rtl/polardot_lookups.v" "$rtl/polardot_outstage.v" "$rtl/polardot_combine_kim.v"
-       "$rtl/polardot_combine_ikedo.v" "$rtl/polardot_combine_pts.v" "$rtl/polardot_combine_cart.v")
+blocks() { python3 "$root/scripts/blocks.py" "$@"; }
+mapfile -t core < <(blocks fileset core)
 status=0
 lint() {
   local what="$1"; shift
@@ -20,35 +19,34 @@ lint() {
     status=1
   fi
 }
-for set in 12:12 8:8 10:14; do
+# Every block at every width set, with its own parameters.
+for block in $(blocks names); do
+  mapfile -t files < <(blocks files "$block")
+  mapfile -t params < <(blocks params "$block")
+  top=$(blocks get "$block" top)
+  angles=$(blocks get "$block" angles 2>/dev/null || echo true)
+  for set in $(blocks width-sets "$block"); do
+    a="${set%%:*}"; c="${set##*:}"
+    g=(-GCOS_W="$c")
+    [ "$angles" = false ] || g+=(-GANGLE_W="$a" -GPROM_FILE="\"$(blocks prom "$set")\"")
+    for p in "${params[@]}"; do g+=(-G"$p"); done
+    lint "$block ($top ${params[*]}) ANGLE_W=$a COS_W=$c" "${files[@]}" --top-module "$top" "${g[@]}"
+  done
+done
+# The shared units alone.
+for set in $(blocks width-sets); do
   a="${set%%:*}"; c="${set##*:}"
-  prom="$rtl/prom/polardot_cos_a${a}_c${c}.hex"
-  params=(-GANGLE_W="$a" -GCOS_W="$c")
-  lint "polardot_fig2    ANGLE_W=$a COS_W=$c" "${common[@]}" "$rtl/polardot_fig2.v" \
-       --top-module polardot_fig2 "${params[@]}" -GPROM_FILE="\"$prom\""
-  lint "polardot_pipe    ANGLE_W=$a COS_W=$c" "${common[@]}" "$rtl/polardot_pipe.v" \
-       --top-module polardot_pipe "${params[@]}" -GPROM_FILE="\"$prom\""
-  lint "polardot_cos     ANGLE_W=$a COS_W=$c" "${common[@]}" --top-module polardot_cos \
-       "${params[@]}" -GPROM_FILE="\"$prom\""
-  lint "polardot_combine COS_W=$c" "${common[@]}" --top-module polardot_combine -GCOS_W="$c"
+  lint "polardot_cos     ANGLE_W=$a COS_W=$c" "${core[@]}" --top-module polardot_cos \
+       -GANGLE_W="$a" -GCOS_W="$c" -GPROM_FILE="\"$(blocks prom "$set")\""
+  lint "polardot_combine COS_W=$c" "${core[@]}" --top-module polardot_combine -GCOS_W="$c"
   for stages in 1 2 3; do
     for chunks in 1 2 3 4; do
-      lint "polardot_combine COS_W=$c STAGES=$stages MUL_CHUNKS=$chunks" "${common[@]}" \
+      lint "polardot_combine COS_W=$c STAGES=$stages MUL_CHUNKS=$chunks" "${core[@]}" \
            --top-module polardot_combine -GCOS_W="$c" -GSTAGES=$stages -GMUL_CHUNKS=$chunks
     done
   done
-  for top in polardot_kim polardot_ikedo polardot_pts polardot_paper; do
-    for one in 0 1; do
-      lint "$top ONE_PROM=$one ANGLE_W=$a COS_W=$c" "${common[@]}" "${study[@]}" "$rtl/$top.v" \
-           --top-module $top "${params[@]}" -GONE_PROM=$one -GPROM_FILE="\"$prom\""
-    done
-  done
-  lint "polardot_paper_fast ANGLE_W=$a COS_W=$c" "${common[@]}" "${study[@]}" \
-       "$rtl/polardot_paper.v" "$rtl/polardot_paper_fast.v" --top-module polardot_paper_fast "${params[@]}" -GPROM_FILE="\"$prom\""
-  lint "polardot_cart COS_W=$c" "${common[@]}" "${study[@]}" "$rtl/polardot_cart.v" \
-       --top-module polardot_cart -GCOS_W="$c"
 done
 lint "polardot_rom" "$rtl/polardot_check.v" "$rtl/polardot_rom.v" --top-module polardot_rom \
-     -GMEM_FILE="\"$rtl/prom/polardot_cos_a12_c12.hex\""
+     -GMEM_FILE="\"$(blocks prom 12:12)\""
 lint "polardot_check" "$rtl/polardot_check.v" --top-module polardot_check
 exit $status

@@ -262,7 +262,7 @@ def write_report(args):
              "(rtl/polardot_fig2.v, rtl/polardot_pipe.v); `paper_fast` is (7) with a "
              "register before MUL1 and one after its partial products (rtl/polardot_paper_fast.v).  "
              "Each is tested bit for bit against its model in `make test` "
-             "(tb/test_formulas.cpp, tb/test_rtl.cpp).  How they are built and tested: "
+             "(tb/harness/test_formulas.cpp, tb/harness/test_rtl.cpp).  How they are built and tested: "
              "[study-blocks.md](study-blocks.md).\n")
     L.append(md_table(["formula", "form", "lookups", "multipliers (paper)"],
                       [[FORMULAS[f][0] + " " + f, FORMULAS[f][1], FORMULAS[f][2],

@@ -29,11 +29,10 @@
 #
 #   --out DIR      results: DIR/cost.tsv, DIR/versions.txt, DIR/<config>.*
 #                  logs, stats and netlists (default build/cost)
-#   --only CONFIG  run this configuration only (repeatable); default all of
-#                  kim_pipe kim_seq ikedo_pipe ikedo_seq pts_pipe pts_seq
-#                  paper_pipe paper_seq paper_fast fig2 pipe cart; also
-#                  paper_s<STAGES>m<MUL_CHUNKS> (polardot_paper, ONE_PROM=0);
-#                  paper_fast is rtl/polardot_paper_fast.v as it stands
+#   --only CONFIG  run this configuration only (repeatable); default every
+#                  block of rtl/blocks.json (scripts/blocks.py names); also
+#                  paper_s<STAGES>m<MUL_CHUNKS> (the block paper_pipe with
+#                  those parameters); paper_fast is its file as it stands
 #   --sweep        run paper_s0m1 and paper_s<1..3>m<1..4>, the search for
 #                  paper_fast (instead of the default list)
 #   --no-pnr       skip nextpnr (Fmax and results/s columns are "-")
@@ -80,9 +79,7 @@ cos_w=12
 rtl="$root/rtl"
 prom="$rtl/prom/polardot_cos_a${angle_w}_c${cos_w}.hex"
 harness="$root/synth/cost_harness.v"
-shared=(polardot_check polardot_rom polardot_cos polardot_pipereg polardot_mul polardot_combine
-        polardot_combine_kim polardot_combine_ikedo polardot_combine_pts
-        polardot_combine_cart polardot_lookups polardot_outstage)
+manifest() { python3 "$root/scripts/blocks.py" "$@"; }  # rtl/blocks.json
 
 need_tool() { command -v "$1" >/dev/null || { echo "cost.sh: $1 not found ($2)" >&2; exit 2; }; }
 need_tool yosys "apt-get install yosys"
@@ -91,11 +88,11 @@ need_tool yosys "apt-get install yosys"
 cells_sim="$(dirname "$(command -v yosys)")/../share/yosys/ice40/cells_sim.v"
 [ "$sim" = 0 ] || [ -f "$cells_sim" ] || { echo "cost.sh: no $cells_sim" >&2; exit 2; }
 [ -f "$prom" ] || { echo "cost.sh: no PROM table $prom (make prom)" >&2; exit 2; }
-for f in "${shared[@]}"; do
-  [ -f "$rtl/$f.v" ] || { echo "cost.sh: missing $rtl/$f.v" >&2; exit 2; }
+for f in $(manifest all-files); do
+  [ -f "$f" ] || { echo "cost.sh: missing $f" >&2; exit 2; }
 done
 
-all=(kim_pipe kim_seq ikedo_pipe ikedo_seq pts_pipe pts_seq paper_pipe paper_seq paper_fast fig2 pipe cart)
+mapfile -t all < <(manifest names)  # every block, in the manifest's order
 if [ ${#only[@]} -gt 0 ]; then
   configs=("${only[@]}")
 elif [ "$sweep" = 1 ]; then
@@ -105,35 +102,39 @@ else
   configs=("${all[@]}")
 fi
 
-# config NAME: sets formula, top, params (parameter overrides "NAME=VALUE ..."
-# beyond ANGLE_W, COS_W, PROM_FILE), shown (the params column), cpr (clocks
-# per result) and copies (PROM1 copies).
+# config NAME: sets, from the block NAME of rtl/blocks.json, formula, top,
+# files (its RTL files), angles (false: the Cartesian block), params
+# (parameter overrides "NAME=VALUE ..." beyond ANGLE_W, COS_W, PROM_FILE),
+# shown (the params column), cpr (clocks per result) and copies (PROM1
+# copies).  paper_s<S>m<M> is the block paper_pipe with STAGES=S and
+# MUL_CHUNKS=M (the --sweep search).  A block whose own file fixes STAGES
+# and MUL_CHUNKS as localparams (paper_fast) shows those.
 config() {
-  local one=""
-  shown=""
+  local block="$1" over="" p k
   case "$1" in
-    kim_pipe|kim_seq) formula="(2)"; top=polardot_kim; lookups=5 ;;
-    ikedo_pipe|ikedo_seq) formula="(3)"; top=polardot_ikedo; lookups=4 ;;
-    pts_pipe|pts_seq) formula="(5)"; top=polardot_pts; lookups=3 ;;
-    paper_pipe|paper_seq|paper_s[0-3]m[1-4]) formula="(7)"; top=polardot_paper; lookups=3 ;;
-    paper_fast) # polardot_paper_fast.v chooses STAGES and MUL_CHUNKS (see --sweep)
-      formula="(7)"; top=polardot_paper_fast; params=""; cpr=1; copies=3
-      shown=$(sed -n 's/^ *localparam integer \(STAGES\|MUL_CHUNKS\) *= *\([0-9]*\);.*/\1=\2/p' \
-               "$rtl/polardot_paper_fast.v" | tr '\n' ' ')
-      return ;;
-    fig2) formula="(7)"; top=polardot_fig2; params=""; cpr=3; copies=1; return ;;
-    pipe) formula="(7)"; top=polardot_pipe; params=""; cpr=1; copies=3; return ;;
-    cart) formula="(1)"; top=polardot_cart; params=""; cpr=1; copies=0; return ;;
-    *) echo "cost.sh: unknown configuration $1 (see --help)" >&2; return 2 ;;
+    paper_s[0-3]m[1-4]) block=paper_pipe; local sm="${1#paper_s}"
+                        over="STAGES=${sm%m*} MUL_CHUNKS=${sm#*m}" ;;
   esac
-  case "$1" in *_seq) one=1 ;; *) one=0 ;; esac
-  params="ONE_PROM=$one"
-  case "$1" in
-    paper_pipe|paper_seq) params+=" STAGES=0" ;;
-    paper_s*) local sm="${1#paper_s}"; params+=" STAGES=${sm%m*} MUL_CHUNKS=${sm#*m}" ;;
-  esac
-  if [ "$one" = 1 ]; then cpr=$lookups; copies=1; else cpr=1; copies=$lookups; fi
+  if ! top=$(manifest get "$block" top 2>/dev/null); then
+    echo "cost.sh: unknown configuration $1 (see --help)" >&2; return 2
+  fi
+  formula=$(manifest get "$block" formula)
+  cpr=$(manifest get "$block" clocks_per_result)
+  copies=$(manifest get "$block" prom_copies)
+  angles=$(manifest get "$block" angles 2>/dev/null || echo true)
+  files=$(manifest files "$block" | tr '\n' ' ')
+  files="${files% }"
+  params=""
+  for p in $(manifest params "$block"); do
+    k="${p%%=*}"
+    case " $over " in *" $k="*) ;; *) params+="${params:+ }$p" ;; esac
+  done
+  for p in $over; do params+="${params:+ }$p"; done
   shown="$params"
+  if [ -z "$params" ]; then
+    shown=$(sed -n 's/^ *localparam integer \(STAGES\|MUL_CHUNKS\) *= *\([0-9]*\);.*/\1=\2/p' \
+             "${files##* }" | tr '\n' ' ')
+  fi
 }
 for c in "${configs[@]}"; do config "$c" || exit 2; done
 
@@ -167,22 +168,19 @@ simcheck() {
 # run NAME: all steps of one configuration; the row goes to DIR/NAME.row,
 # problems to DIR/NAME.problems.
 run() {
-  local name="$1" top formula params shown cpr copies lookups notes=""
+  local name="$1" top formula params shown cpr copies files angles notes=""
   config "$name"
   local data_w=$(( 4 * angle_w ))
-  [ "$top" = polardot_cart ] && data_w=$(( 6 * (cos_w + 1) ))
+  [ "$angles" = false ] && data_w=$(( 6 * (cos_w + 1) ))
   local base="$out/$name"
   local problems="$base.problems"
   : >"$problems"
-  local files="" f chp="" mac=""
-  local own="$top"  # the top's own files
-  [ "$top" = polardot_paper_fast ] && own="polardot_paper $top"
-  for f in "${shared[@]}" $own; do files+=" $rtl/$f.v"; done
+  local f chp="" mac=""
   for f in $params; do chp+=" -set ${f%=*} ${f#*=}"; mac+=",.${f%=*}(${f#*=})"; done
   local defs="-DPOLARDOT_BLOCK=$top"
   [ -z "$mac" ] || defs+=" -DPOLARDOT_BLOCK_PARAMS=$mac"
   local top_chp="-set COS_W $cos_w"
-  if [ "$top" = polardot_cart ]; then
+  if [ "$angles" = false ]; then
     defs+=" -DCARTESIAN"
   else
     top_chp+=" -set ANGLE_W $angle_w -set PROM_FILE \"$prom\""

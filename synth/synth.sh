@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
-# Synthesize the blocks for iCE40 with Debian's Yosys (synth_ice40) and print
+# Synthesize the blocks marked "synth" in rtl/blocks.json (the Fig. 2 and the
+# pipelined block) for iCE40 with Debian's Yosys (synth_ice40) and print
 # their resources side by side.  With --check, fail unless each block's PROM1
 # copies landed in SB_RAM40_4K block RAM with the table loaded, no latch was
 # inferred, and Yosys' `check -assert` found no problem (multiple drivers,
 # combinational loops, undriven wires).
 #
-#   synth/synth.sh [--check] [--out DIR] [--top polardot_fig2|polardot_pipe]...
+#   synth/synth.sh [--check] [--out DIR] [--block fig2|pipe|...]...
 #                  [--angle-w A --cos-w C]
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -14,27 +15,38 @@ out="$root/build/synth"
 check=0
 angle_w=12
 cos_w=12
-tops=()
+blocks=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --check) check=1 ;;
     --out) out="$2"; shift ;;
-    --top) tops+=("$2"); shift ;;
+    --block) blocks+=("$2"); shift ;;
     --angle-w) angle_w="$2"; shift ;;
     --cos-w) cos_w="$2"; shift ;;
     *) echo "synth.sh: unknown option $1" >&2; exit 2 ;;
   esac
   shift
 done
-[ ${#tops[@]} -gt 0 ] || tops=(polardot_fig2 polardot_pipe)
+manifest() { python3 "$root/scripts/blocks.py" "$@"; }
+[ ${#blocks[@]} -gt 0 ] || mapfile -t blocks < <(manifest names --has synth)
+declare -A top_of files_of copies_of cpr_of
+tops=()
+for b in "${blocks[@]}"; do
+  t=$(manifest get "$b" top) || exit 2
+  top_of[$b]=$t
+  tops+=("$t")
+  files_of[$t]=$(manifest files "$b" | tr '\n' ' ')
+  copies_of[$t]=$(manifest get "$b" prom_copies)
+  cpr_of[$t]=$(manifest get "$b" clocks_per_result)
+done
 command -v yosys >/dev/null || { echo "synth.sh: yosys not found (apt-get install yosys)" >&2; exit 2; }
 mkdir -p "$out"
 rtl="$root/rtl"
 prom="$rtl/prom/polardot_cos_a${angle_w}_c${cos_w}.hex"
 [ -f "$prom" ] || { echo "synth.sh: no PROM table $prom (make prom)" >&2; exit 2; }
 
-# PROM1 copies per block: one cosine unit in the Fig. 2 block, three in the pipe.
-copies() { case "$1" in polardot_pipe) echo 3 ;; *) echo 1 ;; esac; }
+# PROM1 copies per block (the manifest's prom_copies).
+copies() { echo "${copies_of[$1]}"; }
 
 fail=0
 declare -A lut carry ff ram mac
@@ -44,7 +56,7 @@ for top in "${tops[@]}"; do
   stat="$out/$tag.stat.txt"
   netlist="$out/$tag.v"
   yosys -q -l "$log" -p "
-    read_verilog -defer $rtl/polardot_check.v $rtl/polardot_rom.v $rtl/polardot_cos.v $rtl/polardot_pipereg.v $rtl/polardot_mul.v $rtl/polardot_combine.v $rtl/$top.v
+    read_verilog -defer ${files_of[$top]}
     chparam -set ANGLE_W $angle_w -set COS_W $cos_w -set PROM_FILE \"$prom\" $top
     hierarchy -top $top
     synth_ice40 -top $top
@@ -90,5 +102,5 @@ for row in SB_LUT4 SB_CARRY flip-flops SB_RAM40_4K SB_MAC16; do
   done
   echo
 done
-printf '  %-12s' "clocks/result"; for top in "${tops[@]}"; do case "$top" in polardot_pipe) v=1 ;; *) v=3 ;; esac; printf ' %15s' "$v"; done; echo
+printf '  %-12s' "clocks/result"; for top in "${tops[@]}"; do printf ' %15s' "${cpr_of[$top]}"; done; echo
 exit $fail

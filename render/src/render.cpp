@@ -7,11 +7,12 @@
 #include <optional>
 #include <stdexcept>
 
+#include "polardot/angles.hpp"
 #include "polardot/reference.hpp"
-#include "polardot/sim/fig2_dut.hpp"
-#include "polardot/sim/fig2_models.hpp"
-#include "polardot/sim/formula_dut.hpp"
-#include "polardot/sim/stream.hpp"
+#include "harness/block_dut.hpp"
+#include "harness/block_models.hpp"
+#include "harness/study_dut.hpp"
+#include "harness/stream.hpp"
 
 namespace polardot::render {
 
@@ -20,9 +21,7 @@ namespace {
 constexpr Widths kWidths{12, 12};
 constexpr double kPi = 3.14159265358979323846;
 
-struct Vec {
-    double x, y, z;
-};
+using Vec = Vec3;  // golden/include/polardot/reference.hpp
 Vec operator+(Vec a, Vec b) {
     return {a.x + b.x, a.y + b.y, a.z + b.z};
 }
@@ -47,7 +46,7 @@ Polar to_polar(Vec n) {
     return {std::asin(std::clamp(n.y, -1.0, 1.0)), std::atan2(n.x, n.z)};
 }
 Vec from_polar(double alpha, double beta) {
-    return {std::cos(alpha) * std::sin(beta), std::sin(alpha), std::cos(alpha) * std::cos(beta)};
+    return polar_to_cartesian(alpha, beta);
 }
 double radians(double degrees) {
     return degrees * kPi / 180.0;
@@ -149,8 +148,7 @@ std::vector<double> dots(Engine engine, const std::vector<AngleVector>& pairs, R
         out.push_back(dot * lsb);
         if (progress && out.size() % step == 0) progress(out.size(), pairs.size());
     };
-    const auto report = sim::run_stream(
-        dut, static_cast<sim::NoCycleModel*>(nullptr), golden,
+    const auto report = sim::run_stream(dut, golden,
         [&](AngleVector& v) {
             if (next == pairs.size()) return false;
             v = pairs[next++];
@@ -172,10 +170,10 @@ std::uint8_t to_byte(double linear) {
 }  // namespace
 
 std::uint32_t angle_code(double rad) {
-    const double turns = rad / (2 * kPi) * kWidths.angle_codes();
-    const auto code = static_cast<long long>(std::llround(turns));
-    const long long n = kWidths.angle_codes();
-    return static_cast<std::uint32_t>(((code % n) + n) % n);
+    // The contract's conversion (docs/formats.md, "Angles"), the CLI's too.
+    const std::optional<std::uint32_t> code = angle_to_code(kWidths, rad, AngleUnit::radians);
+    if (!code) throw std::invalid_argument("an angle of the scene is not finite");
+    return *code;
 }
 
 RenderResult render(const RenderOptions& o, Engine engine, const Progress& progress) {
@@ -189,7 +187,7 @@ RenderResult render(const RenderOptions& o, Engine engine, const Progress& progr
                         lb = angle_code(radians(o.light_beta));
     const std::uint32_t va = angle_code(radians(o.view_alpha)),
                         vb = angle_code(radians(o.view_beta));
-    auto code_rad = [](std::uint32_t c) { return c * 2 * kPi / kWidths.angle_codes(); };
+    auto code_rad = [](std::uint32_t c) { return code_to_radians(kWidths, c); };
     const Vec lv = from_polar(code_rad(la), code_rad(lb)),
               vv = from_polar(code_rad(va), code_rad(vb));
     const Polar hp = to_polar(normalize(lv + vv));

@@ -23,8 +23,16 @@ def readme_table():
 
 
 def tools():
-    with open(os.path.join(ROOT, "CMakeLists.txt")) as f:
-        return sorted(set(re.findall(r"^add_executable\((polardot-[\w-]+) ", f.read(), re.M)))
+    """Every program the build makes: add_executable() or polardot_sim_tool()
+    of a polardot-* name, in any folder's CMakeLists.txt."""
+    lists = subprocess.run(["git", "ls-files", "CMakeLists.txt", "*/CMakeLists.txt"], cwd=ROOT,
+                           capture_output=True, text=True, check=True).stdout.split()
+    found = set()
+    for name in lists:
+        with open(os.path.join(ROOT, name)) as f:
+            found |= set(re.findall(r"^\s*(?:add_executable|polardot_sim_tool)\((polardot-[\w-]+) ",
+                                    f.read(), re.M))
+    return sorted(found)
 
 
 def build_dir():

@@ -1,0 +1,26 @@
+# SPDX-License-Identifier: Apache-2.0
+# What every tool shares: the output layer (docs/reliability.md), the command
+# line (--version, unknown options, --prom-dir) and the run-time lookup of
+# PROM1's table (include/polardot/prom_locate.hpp).  The version is compiled
+# into tool_cli.cpp alone, from project(VERSION).
+add_library(polardot_common STATIC src/output_file.cpp src/tool_cli.cpp src/prom_locate.cpp)
+target_include_directories(polardot_common PUBLIC include)
+target_link_libraries(polardot_common PUBLIC polardot_golden CLI11::CLI11 PRIVATE polardot_warnings)
+set_source_files_properties(src/tool_cli.cpp PROPERTIES
+                            COMPILE_DEFINITIONS POLARDOT_VERSION="${PROJECT_VERSION}")
+
+# The tables sit next to the executables (build/prom/), copied at build time
+# and again whenever rtl/prom/*.hex changes, so a moved build still finds them.
+file(GLOB POLARDOT_PROM_TABLES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/rtl/prom/*.hex)
+set(copies "")
+foreach(table IN LISTS POLARDOT_PROM_TABLES)
+  get_filename_component(name ${table} NAME)
+  add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/prom/${name}
+    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${table} ${PROJECT_BINARY_DIR}/prom/${name}
+    DEPENDS ${table} COMMENT "Copying ${name} to prom/")
+  list(APPEND copies ${PROJECT_BINARY_DIR}/prom/${name})
+endforeach()
+add_custom_target(polardot_prom_tables ALL DEPENDS ${copies})
+add_dependencies(polardot_common polardot_prom_tables)
+# cmake --install: share/polardot/prom/, where the tools look (bin/../share/...).
+install(FILES ${POLARDOT_PROM_TABLES} DESTINATION share/polardot/prom)

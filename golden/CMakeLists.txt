@@ -1,0 +1,20 @@
+# SPDX-License-Identifier: Apache-2.0
+# The bit-exact models of docs/formats.md: the cosine table, eq. (7), the
+# other formulas of the cost study, the double-precision reference, the
+# accuracy sweeps, and the cycle models of the blocks' registers.
+add_library(polardot_golden STATIC
+    src/widths.cpp
+    src/cos_table.cpp
+    src/golden.cpp
+    src/reference.cpp
+    src/angles.cpp
+    src/prom_hex.cpp
+    src/fig2_cycle_model.cpp
+    src/pipe_cycle_model.cpp
+    src/accuracy.cpp
+    src/formulas.cpp
+    src/study_cycle_model.cpp)
+target_include_directories(polardot_golden PUBLIC include)
+target_link_libraries(polardot_golden PUBLIC Threads::Threads PRIVATE polardot_warnings)
+
+add_subdirectory(tools)

@@ -1,0 +1,82 @@
+// SPDX-License-Identifier: Apache-2.0
+// The command line shared by polardot-sim (C++) and polardot-sim-sc
+// (SystemC): options, their checks, and reading every vector up front.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "polardot/golden.hpp"
+#include "polardot/output_file.hpp"
+#include "vectors/stimulus.hpp"
+#include "harness/stream.hpp"
+#include "harness/trace_window.hpp"
+
+namespace polardot::sim {
+
+struct SimOptions {
+    std::string design = "seq";  // seq: Fig. 2, one PROM; pipe: one result per clock
+    std::string input;
+    std::string units = "code";
+    bool units_given = false;  // --units on the command line (not the default)
+    std::string prom_dir;      // --prom-dir (polardot/prom_locate.hpp)
+    std::uint64_t random = 0;
+    std::uint64_t seed = 1;
+    bool corners = false;
+    std::string output;
+    std::string vcd;
+    std::string fst;
+    std::uint64_t trace_from = 0;
+    std::optional<std::uint64_t> trace_to;
+    double stall_in = 0.0;
+    double stall_out = 0.0;
+    double burst = 1.0;
+
+    bool tracing() const { return !vcd.empty() || !fst.empty(); }
+    const std::string& trace_path() const { return fst.empty() ? vcd : fst; }
+};
+
+void add_sim_options(CLI::App& app, SimOptions& o);
+
+// Checks across options after parsing; returns a message, empty when fine.
+std::string check_sim_options(const SimOptions& o);
+
+// The listed vectors of the run (input file, then corners), read before any
+// simulation; throws InputError on bad input or when the run has none.  A
+// warning about the file (degrees read as codes?) goes to standard error as
+// "<program>: warning: ...".  units_line, when given, receives what the
+// summary says about the input's unit ("deg (--units deg)").
+std::vector<AngleVector> gather_vectors(const SimOptions& o, const Widths& widths,
+                                        const std::string& program,
+                                        std::string* units_line = nullptr);
+
+// The listed vectors, then --random N vectors drawn as they are fed.
+VectorSource vector_source(const SimOptions& o, const Widths& widths,
+                           std::vector<AngleVector> listed);
+
+// The stall patterns, seed and failure context of a run, and its trace window.
+StreamOptions stream_options(const SimOptions& o);
+TraceWindow trace_window(const SimOptions& o);
+
+// The result CSV of a run, through the output layer (output_file.hpp): it
+// appears under its name only when commit() succeeds.  The waveform goes
+// through the same layer in the harness (open_trace / close_trace).
+class RunOutputs {
+public:
+    // Opens the CSV and checks that the waveform's path can be written, so
+    // that a bad path fails before the run; throws WriteError.
+    explicit RunOutputs(const SimOptions& o);
+    // Writes the header now; on_result() appends a line per result.
+    void attach(StreamOptions& so, int cos_w);
+    void commit();  // throws WriteError
+
+private:
+    std::unique_ptr<OutputFile> csv_;
+};
+
+}  // namespace polardot::sim

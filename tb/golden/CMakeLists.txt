@@ -1,0 +1,5 @@
+# SPDX-License-Identifier: Apache-2.0
+# The golden model against its definition (docs/formats.md), its accuracy,
+# and the committed PROM1 tables against a fresh generation.
+polardot_catch_test(test_golden golden SOURCES test_golden.cpp LINKS polardot_vectors)
+polardot_catch_test(test_prom_files prom SOURCES test_prom_files.cpp LINKS polardot_golden)

@@ -1,0 +1,177 @@
+// SPDX-License-Identifier: Apache-2.0
+// The waveforms read back: the signals carry the paper's names, the result
+// register holds at the documented clock what polardot-sim printed, the
+// trace window is honoured, FST (through fst2vcd) says the same, and the
+// GTKWave view names only signals that exist.
+#include <catch2/catch.hpp>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "polardot/fig2_cycle_model.hpp"
+#include "check/scoreboard.hpp"
+#include "vectors/stimulus.hpp"
+#include "tb_common.hpp"
+#include "vcd_reader.hpp"
+
+using namespace polardot;
+using polardot::tb::VcdReader;
+
+namespace {
+
+using Dir = polardot::tb::TempDir;
+
+// The dot_code column of polardot-sim's CSV.
+std::vector<std::int64_t> dot_codes(const std::string& csv_path) {
+    std::ifstream in(csv_path);
+    std::string line;
+    std::getline(in, line);  // header
+    std::vector<std::int64_t> codes;
+    while (std::getline(in, line)) {
+        std::stringstream s(line);
+        std::string field;
+        for (int i = 0; i < 5; ++i) std::getline(s, field, ',');
+        codes.push_back(std::stoll(field));
+    }
+    return codes;
+}
+
+// Writes N random vectors and runs a simulator on them with a trace.
+std::vector<std::int64_t> simulate(const Dir& d, const char* exe, const std::string& trace_opts,
+                                   int n = 30) {
+    std::ofstream in(d / "in.csv");
+    for (const auto& v : sim::random_vectors(Widths{12, 12}, n, 5)) {
+        in << sim::format_vector(v) << '\n';
+    }
+    in.close();
+    const std::string cmd = std::string("'") + exe + "' '" + (d / "in.csv") + "' -o '" +
+                            (d / "out.csv") + "' " + trace_opts + " 2>'" + (d / "log") + "'";
+    REQUIRE(polardot::tb::run_shell(cmd) == 0);
+    return dot_codes(d / "out.csv");
+}
+
+const char* const kPaperNames[] = {"rg1_q",          "rg2_q",
+                                   "rg3_q",          "rg4_q",
+                                   "sum1",           "sum2",
+                                   "sum3",           "mx1",
+                                   "prom1_cos",      "rg5_q",
+                                   "rg6_q",          "rg7_q",
+                                   "u_combine.sum4", "u_combine.half_sum4",
+                                   "u_combine.sum5", "u_combine.mul1",
+                                   "u_combine.sum6", "dot_q",
+                                   "u_prom1.addr",   "u_prom1.u_rom.data_o"};
+
+void check_names(const VcdReader& vcd, const std::string& top) {
+    for (const char* name : kPaperNames) {
+        CAPTURE(name);
+        CHECK(vcd.has(top + name));
+    }
+    CHECK(vcd.width(top + "rg5_q") == 13);
+    CHECK(vcd.width(top + "u_combine.mul1") == 28);
+    CHECK(vcd.width(top + "dot_q") == 14);
+}
+
+// C++ bench, no stalls: vector k is taken in clock 3k and its result sits in
+// dot_q, with out_valid_o high, during clock 3k + 6.  Clock c is dumped at
+// 10c + 1 (inputs settled), 10c + 5 (rising edge) and 10c + 10 ns.
+void check_results_at_documented_clocks(const VcdReader& vcd,
+                                        const std::vector<std::int64_t>& codes) {
+    const std::string top = "TOP.polardot_fig2.";
+    REQUIRE(codes.size() == 30);
+    for (std::size_t k = 0; k < codes.size(); ++k) {
+        const std::uint64_t clock = 3 * k + Fig2CycleModel::kLatency;
+        const std::uint64_t t = 10 * clock + 1;
+        CAPTURE(k, clock);
+        REQUIRE(vcd.at(top + "out_valid_o", t) == 1);
+        REQUIRE(vcd.signed_at(top + "dot_q", t) == codes[k]);
+        REQUIRE(vcd.signed_at("TOP.dot_o", t) == codes[k]);
+        if (clock > 0) REQUIRE(vcd.at(top + "out_valid_o", t - 10) == 0);
+    }
+}
+
+}  // namespace
+
+TEST_CASE("VCD: paper names, and dot_q at the documented clock equals polardot-sim's output", "[wave]") {
+    Dir d;
+    const auto codes = simulate(d, POLARDOT_SIM_EXE, "--vcd '" + (d / "run.vcd") + "'");
+    const VcdReader vcd(d / "run.vcd");
+    CHECK(vcd.timescale() == "1ns");
+    check_names(vcd, "TOP.polardot_fig2.");
+    check_results_at_documented_clocks(vcd, codes);
+}
+
+TEST_CASE("FST through fst2vcd says the same", "[wave]") {
+    Dir d;
+    const auto codes = simulate(d, POLARDOT_SIM_EXE, "--fst '" + (d / "run.fst") + "'");
+    REQUIRE(polardot::tb::run_shell("fst2vcd -f '" + (d / "run.fst") + "' -o '" + (d / "run.vcd") +
+                                    "' >/dev/null 2>&1") == 0);
+    const VcdReader vcd(d / "run.vcd");
+    check_names(vcd, "TOP.polardot_fig2.");
+    check_results_at_documented_clocks(vcd, codes);
+}
+
+TEST_CASE("the trace window dumps only the clocks asked for", "[wave]") {
+    Dir d;
+    simulate(d, POLARDOT_SIM_EXE, "--vcd '" + (d / "run.vcd") + "' --trace-from 30 --trace-to 60");
+    const VcdReader vcd(d / "run.vcd");
+    REQUIRE_FALSE(vcd.times().empty());
+    CHECK(vcd.times().front() == 301);  // clock 30, inputs settled
+    CHECK(vcd.times().back() == 600);   // end of clock 59
+}
+
+TEST_CASE("SystemC VCD and FST: paper names, and the results in output order", "[wave]") {
+    for (const char* format : {"vcd", "fst"}) {
+        CAPTURE(format);
+        Dir d;
+        const std::string file = d / (std::string("run.") + format);
+        const auto codes =
+            simulate(d, POLARDOT_SIM_SC_EXE, std::string("--") + format + " '" + file + "'");
+        std::string vcd_path = file;
+        if (std::string(format) == "fst") {
+            vcd_path = d / "run.vcd";
+            REQUIRE(polardot::tb::run_shell(std::string("fst2vcd -f '")
+                                                .append(file)
+                                                .append("' -o '")
+                                                .append(vcd_path)
+                                                .append("' >/dev/null 2>&1")) == 0);
+        }
+        const VcdReader vcd(vcd_path);
+        const std::string top = "bench.dut.polardot_fig2.";
+        check_names(vcd, top);
+        // Sampled after each rising edge: the dot_q of every clock with
+        // out_valid_o high, in order, is the CSV's dot_code column.
+        std::vector<std::int64_t> seen;
+        for (std::uint64_t t : vcd.times()) {
+            if (t % 10 != 0) continue;  // rising edges at multiples of 10 ns
+            if (vcd.at(top + "out_valid_o", t) == 1)
+                seen.push_back(vcd.signed_at(top + "dot_q", t));
+        }
+        CHECK(seen == codes);
+    }
+}
+
+TEST_CASE("the GTKWave view names only signals the trace has", "[wave]") {
+    Dir d;
+    simulate(d, POLARDOT_SIM_EXE, "--vcd '" + (d / "run.vcd") + "'", 3);
+    const VcdReader vcd(d / "run.vcd");
+    std::ifstream save(POLARDOT_GTKW);
+    REQUIRE(save);
+    std::string line;
+    int signals = 0;
+    const std::regex range(R"(\[[0-9]+:[0-9]+\]$)");
+    while (std::getline(save, line)) {
+        if (line.rfind("TOP.", 0) != 0) continue;
+        const std::string name = std::regex_replace(line, range, "");
+        CAPTURE(line);
+        CHECK(vcd.has(name));
+        ++signals;
+    }
+    CHECK(signals >= 30);
+}

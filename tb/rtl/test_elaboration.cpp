@@ -1,0 +1,436 @@
+// SPDX-License-Identifier: Apache-2.0
+// The blocks' contract at elaboration (rtl/polardot_check.v): every
+// parameter outside its supported range, and an empty table name, stops
+// Verilator, Icarus and Yosys with a message naming it; a missing table
+// stops each of them too; the supported extremes elaborate.  The ranges of
+// ANGLE_W and COS_W are the golden model's (Widths::validate).
+#include <catch2/catch.hpp>
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <regex>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "polardot/manifest.hpp"
+#include "polardot/widths.hpp"
+#include "tb_common.hpp"
+
+using namespace polardot;
+
+namespace {
+
+const std::string kRtl = POLARDOT_RTL_DIR;
+const std::string kProm = kRtl + "/prom/polardot_cos_a12_c12.hex";
+
+using tb::TempDir;
+
+struct Result {
+    int status;          // exit status; -1 when killed by a signal (Verilator's $fatal aborts)
+    std::string output;  // standard output and error
+};
+
+// Runs a shell command with its output captured.
+Result run(const std::string& cmd, const TempDir& dir) {
+    const std::string log = dir.path + "/out.log";
+    const int status = tb::run_shell("( " + cmd + " ) > '" + log + "' 2>&1");
+    return {status, tb::read_file(log)};
+}
+
+// The RTL files: every file of every block in rtl/blocks.json, in the
+// manifest's order, which every tool accepts (each top elaborates only what
+// it instantiates).
+std::string rtl_files(const std::string& /*top*/) {
+    return std::string(" ") + manifest::kAllFiles;
+}
+
+// Does the top have a PROM table parameter (PROM_FILE, or MEM_FILE for the ROM)?
+std::string table_param(const std::string& top) {
+    if (top == "polardot_rom") return "MEM_FILE";
+    for (const char* t :
+         {"polardot_fig2", "polardot_pipe", "polardot_kim", "polardot_ikedo", "polardot_pts",
+          "polardot_paper", "polardot_paper_fast", "polardot_cos", "polardot_lookups"}) {
+        if (top == t) return "PROM_FILE";
+    }
+    return "";
+}
+
+using Params = std::vector<std::pair<std::string, std::string>>;
+
+// A top at some parameters; the table parameter is set to the real table
+// unless `empty_table`, which leaves it at its default "".
+struct Elab {
+    std::string top;
+    Params params;
+    bool empty_table = false;
+
+    Params all() const {
+        Params p = params;
+        const std::string t = table_param(top);
+        if (!t.empty() && !empty_table) p.emplace_back(t, "\"" + kProm + "\"");
+        return p;
+    }
+};
+
+Result verilator(const Elab& e, const TempDir& dir) {
+    std::string cmd = std::string(POLARDOT_VERILATOR) + " --lint-only -Wall " + kRtl + "/lint.vlt" +
+                      rtl_files(e.top) + " --top-module " + e.top;
+    for (const auto& [k, v] : e.all()) cmd += " '-G" + k + "=" + v + "'";
+    return run(cmd, dir);
+}
+
+// iverilog, then (if it compiled) vvp: Icarus 11 reports at time 0.
+Result icarus(const Elab& e, const TempDir& dir) {
+    std::string cmd =
+        std::string(POLARDOT_IVERILOG) + " -g2005 -o '" + dir.path + "/e.vvp' -s " + e.top;
+    for (const auto& [k, v] : e.all()) cmd += " '-P" + e.top + "." + k + "=" + v + "'";
+    cmd += rtl_files(e.top) + " && " + POLARDOT_VVP + " -n '" + dir.path + "/e.vvp'";
+    return run(cmd, dir);
+}
+
+// read_verilog -defer, chparam, hierarchy, proc (as synth/synth.sh reads the RTL).
+Result yosys(const Elab& e, const TempDir& dir) {
+    std::string script = "read_verilog -defer" + rtl_files(e.top) + "\n";
+    if (!e.all().empty()) {
+        script += "chparam";
+        for (const auto& [k, v] : e.all()) script += " -set " + k + " " + v;
+        script += " " + e.top + "\n";
+    }
+    script += "hierarchy -check -top " + e.top + "\nproc\n";
+    std::ofstream(dir.path + "/e.ys") << script;
+    return run(std::string(POLARDOT_YOSYS) + " -s '" + dir.path + "/e.ys'", dir);
+}
+
+// One rejected value: the top, the parameter and value, and the range the
+// message must state ("" for an empty table).
+struct Rejected {
+    std::string top;
+    std::string param;
+    std::string value;  // as written to the tool; "" with param = table: left empty
+    std::string range;  // "[lo, hi]"
+};
+
+std::string range(int lo, int hi) {
+    return "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+}
+
+// Every parameter of every module, one step outside each end of its range,
+// and each table parameter left empty.  ANGLE_W and COS_W from the golden
+// model's limits: the RTL must reject exactly what Widths::validate rejects.
+std::vector<Rejected> rejected_values() {
+    const int a0 = Widths::kMinAngleW, a1 = Widths::kMaxAngleW;
+    const int c0 = Widths::kMinCosW, c1 = Widths::kMaxCosW;
+    std::vector<Rejected> v;
+    auto both = [&](const std::string& top, const std::string& p, int lo, int hi) {
+        v.push_back({top, p, std::to_string(lo - 1), range(lo, hi)});
+        v.push_back({top, p, std::to_string(hi + 1), range(lo, hi)});
+    };
+    for (const char* top :
+         {"polardot_fig2", "polardot_pipe", "polardot_kim", "polardot_ikedo", "polardot_pts",
+          "polardot_paper", "polardot_paper_fast", "polardot_cos", "polardot_lookups"}) {
+        both(top, "ANGLE_W", a0, a1);
+        both(top, "COS_W", c0, c1);
+        v.push_back({top, "PROM_FILE", "", ""});
+    }
+    for (const char* top :
+         {"polardot_cart", "polardot_combine", "polardot_combine_kim", "polardot_combine_ikedo",
+          "polardot_combine_pts", "polardot_combine_cart"}) {
+        both(top, "COS_W", c0, c1);
+    }
+    for (const char* top :
+         {"polardot_kim", "polardot_ikedo", "polardot_pts", "polardot_paper", "polardot_lookups"}) {
+        both(top, "ONE_PROM", 0, 1);
+    }
+    both("polardot_paper", "STAGES", 0, 3);
+    both("polardot_paper", "MUL_CHUNKS", 1, 4);
+    both("polardot_combine", "STAGES", 0, 3);
+    both("polardot_combine", "MUL_CHUNKS", 1, 4);
+    both("polardot_outstage", "STAGES", 0, 3);
+    both("polardot_outstage", "WIDTH", 1, 128);
+    both("polardot_mul", "CHUNKS", 1, 4);
+    both("polardot_mul", "REG", 0, 1);
+    both("polardot_mul", "A_W", c0 + 2, c1 + 2);
+    both("polardot_mul", "B_W", c0 + 2, c1 + 2);
+    both("polardot_pipereg", "WIDTH", 1, 128);
+    both("polardot_pipereg", "ENABLE", 0, 1);
+    both("polardot_lookups", "LOOKUPS", 2, 5);
+    both("polardot_lookups", "IN_W", 1, 4 * a1);
+    both("polardot_rom", "WIDTH", 1, 128);
+    both("polardot_rom", "ADDR_W", a0 - 2, a1 - 2);
+    v.push_back({"polardot_rom", "MEM_FILE", "", ""});
+    return v;
+}
+
+Elab elab_of(const Rejected& r) {
+    Elab e{r.top, {}, false};
+    if (r.param == table_param(r.top)) {
+        e.empty_table = true;
+    } else {
+        e.params.emplace_back(r.param, r.value);
+    }
+    return e;
+}
+
+// The simulators' message (Verilator, Icarus): module, parameter, value, range.
+std::string sim_message(const Rejected& r) {
+    if (r.range.empty()) return r.top + ": " + r.param + " is empty; give the absolute path";
+    return r.top + ": " + r.param + " = " + r.value + " is outside its supported range " + r.range +
+           " (rtl/polardot_check.v)";
+}
+
+// Yosys 0.23 prints an elaboration $error's text without its arguments.
+std::string yosys_message(const Rejected& r) {
+    if (r.range.empty()) return "ERROR: polardot: PROM_FILE is empty; give the absolute path";
+    return "ERROR: polardot: " + r.param + " is outside its supported range (rtl/polardot_check.v)";
+}
+
+template <class Tool>
+void check_rejects(Tool tool, const char* name, bool negatives, bool (*skip)(const Rejected&)) {
+    TempDir dir;
+    int checked = 0;
+    for (const Rejected& r : rejected_values()) {
+        if (!negatives && !r.value.empty() && r.value[0] == '-') continue;
+        if (skip != nullptr && skip(r)) continue;
+        const Result res = tool(elab_of(r), dir);
+        const std::string want = std::string(name) == "yosys" ? yosys_message(r) : sim_message(r);
+        INFO(name << ": " << r.top << " " << r.param << "=" << (r.value.empty() ? "\"\"" : r.value)
+                  << "\nexpected: " << want << "\n--- output ---\n"
+                  << res.output);
+        CHECK(res.status != 0);
+        CHECK(res.output.find(want) != std::string::npos);
+        ++checked;
+    }
+    CHECK(checked > 60);
+}
+
+}  // namespace
+
+TEST_CASE("the RTL's ranges of ANGLE_W and COS_W are the golden model's", "[elab]") {
+    const std::string rtl = tb::read_file(kRtl + "/polardot_check.v");
+    REQUIRE_FALSE(rtl.empty());
+    auto localparam = [&](const std::string& name) {
+        const std::regex re("localparam integer " + name + " = (-?\\d+);");
+        std::smatch m;
+        REQUIRE(std::regex_search(rtl, m, re));
+        return std::stoi(m[1]);
+    };
+    CHECK(localparam("AngleWMin") == Widths::kMinAngleW);
+    CHECK(localparam("AngleWMax") == Widths::kMaxAngleW);
+    CHECK(localparam("CosWMin") == Widths::kMinCosW);
+    CHECK(localparam("CosWMax") == Widths::kMaxCosW);
+    // And Widths::validate draws the line at the same places.
+    CHECK_NOTHROW(Widths{Widths::kMinAngleW, Widths::kMinCosW}.validate());
+    CHECK_NOTHROW(Widths{Widths::kMaxAngleW, Widths::kMaxCosW}.validate());
+    CHECK_THROWS(Widths{Widths::kMinAngleW - 1, 12}.validate());
+    CHECK_THROWS(Widths{Widths::kMaxAngleW + 1, 12}.validate());
+    CHECK_THROWS(Widths{12, Widths::kMinCosW - 1}.validate());
+    CHECK_THROWS(Widths{12, Widths::kMaxCosW + 1}.validate());
+}
+
+TEST_CASE("verilator rejects every out-of-range parameter and an empty PROM_FILE, naming it", "[elab]") {
+    check_rejects(verilator, "verilator", true, nullptr);
+}
+
+TEST_CASE("icarus rejects every out-of-range parameter and an empty PROM_FILE at time 0", "[elab]") {
+    // A width of 0 on the shell's generic WIDTH/IN_W: Icarus stops the
+    // compile itself ("Concatenation repeat may not be zero") before any
+    // check can run; non-zero status all the same (checked here).
+    auto zero_width = [](const Rejected& r) {
+        return (r.param == "WIDTH" && r.top == "polardot_outstage") ||
+               (r.param == "IN_W" && r.top == "polardot_lookups");
+    };
+    TempDir dir;
+    for (const Rejected& r : rejected_values()) {
+        if (!zero_width(r) || r.value != "0") continue;
+        const Result res = icarus(elab_of(r), dir);
+        INFO(r.top << " " << r.param << "=0\n" << res.output);
+        CHECK(res.status != 0);
+        CHECK(res.output.find("Concatenation repeat may not be zero") != std::string::npos);
+    }
+    check_rejects(icarus, "icarus", true, [](const Rejected& r) {
+        return r.value == "0" && ((r.param == "WIDTH" && r.top == "polardot_outstage") ||
+                                  (r.param == "IN_W" && r.top == "polardot_lookups"));
+    });
+}
+
+TEST_CASE("yosys rejects every out-of-range parameter and an empty PROM_FILE", "[elab]") {
+    // chparam cannot set a negative value; an ROM of 2^23 words is not built
+    // just to be rejected (its $readmemh would fill it first).
+    check_rejects(yosys, "yosys", false, [](const Rejected& r) {
+        return r.top == "polardot_rom" && r.param == "ADDR_W" && r.value != "0";
+    });
+}
+
+TEST_CASE("each tool accepts the supported extremes", "[elab]") {
+    TempDir dir;
+    const std::string a0 = std::to_string(Widths::kMinAngleW),
+                      a1 = std::to_string(Widths::kMaxAngleW),
+                      c0 = std::to_string(Widths::kMinCosW), c1 = std::to_string(Widths::kMaxCosW);
+    SECTION("verilator: every block at the smallest and largest widths, lint clean") {
+        for (const char* top : {"polardot_fig2", "polardot_pipe", "polardot_kim", "polardot_ikedo",
+                                "polardot_pts", "polardot_paper", "polardot_paper_fast"}) {
+            for (const auto& [a, c] : {std::pair{a0, c0}, std::pair{a1, c1}}) {
+                const Result r = verilator({top, {{"ANGLE_W", a}, {"COS_W", c}}}, dir);
+                INFO(top << " at " << a << "/" << c << "\n" << r.output);
+                CHECK(r.status == 0);
+            }
+        }
+        for (const std::string& c : {c0, c1}) {
+            const Result r = verilator({"polardot_cart", {{"COS_W", c}}}, dir);
+            INFO("polardot_cart at COS_W " << c << "\n" << r.output);
+            CHECK(r.status == 0);
+        }
+        // MUL1 in every slicing at every COS_W where ceil(B_W / CHUNKS) would
+        // leave the top slice empty.
+        for (const char* c : {"2", "3", "4", "7"}) {
+            for (const char* chunks : {"1", "2", "3", "4"}) {
+                const Result r = verilator(
+                    {"polardot_combine", {{"COS_W", c}, {"STAGES", "1"}, {"MUL_CHUNKS", chunks}}},
+                    dir);
+                INFO("polardot_combine COS_W " << c << " MUL_CHUNKS " << chunks << "\n"
+                                               << r.output);
+                CHECK(r.status == 0);
+            }
+        }
+    }
+    SECTION("icarus: each block at 12/12 runs past time 0; the checker at the extremes") {
+        for (const char* top :
+             {"polardot_fig2", "polardot_pipe", "polardot_kim", "polardot_ikedo", "polardot_pts",
+              "polardot_paper", "polardot_paper_fast", "polardot_cart"}) {
+            const Result r = icarus({top, {}}, dir);
+            INFO(top << "\n" << r.output);
+            CHECK(r.status == 0);
+            CHECK(r.output.find("FATAL") == std::string::npos);
+        }
+        for (const auto& [a, c] : {std::pair{a0, c0}, std::pair{a1, c1}}) {
+            const Result r = icarus({"polardot_check",
+                                     {{"ANGLE_W", a},
+                                      {"COS_W", c},
+                                      {"STAGES", "3"},
+                                      {"MUL_CHUNKS", "4"},
+                                      {"LOOKUPS", "5"},
+                                      {"WIDTH", "128"}}},
+                                    dir);
+            INFO(r.output);
+            CHECK(r.status == 0);
+            CHECK(r.output.find("FATAL") == std::string::npos);
+        }
+    }
+    SECTION("yosys: fig2 and paper_fast at 12/12 with the table; the checker at the extremes") {
+        for (const char* top : {"polardot_fig2", "polardot_paper_fast"}) {
+            const Result r = yosys({top, {}}, dir);
+            INFO(top << "\n" << r.output);
+            CHECK(r.status == 0);
+            CHECK(r.output.find("ERROR") == std::string::npos);
+        }
+        for (const auto& [a, c] : {std::pair{a0, c0}, std::pair{a1, c1}}) {
+            const Result r = yosys({"polardot_check", {{"ANGLE_W", a}, {"COS_W", c}}}, dir);
+            INFO(r.output);
+            CHECK(r.status == 0);
+        }
+    }
+}
+
+TEST_CASE(
+    "a missing PROM table stops each tool, naming the file, and +polardot_prom= loads another", "[elab]") {
+    TempDir dir;
+    const std::string table = dir.path + "/table.hex";  // MEM_FILE of the builds below
+    const std::string other = dir.path + "/other.hex";  // given by +polardot_prom=
+    const std::string missing = dir.path + "/no-such-table.hex";
+    auto write_table = [](const std::string& path, const char* w0, const char* w1) {
+        std::ofstream out(path);
+        out << w0 << "\n" << w1 << "\n";
+        for (int i = 2; i < 1024; ++i) out << "000\n";
+    };
+    write_table(table, "abc", "123");
+    write_table(other, "5a5", "0f0");
+    const std::string params = "-GWIDTH=12 -GADDR_W=10 '-GMEM_FILE=\"" + table + "\"'";
+    const std::string tb_rom = std::string(POLARDOT_ICARUS_DIR) + "/tb_rom.v";
+    const std::string from_mem_file = "polardot_rom: cannot open the PROM table '" + table +
+                                      "' (MEM_FILE); `make prom` regenerates the tables";
+    const std::string from_plusarg = "polardot_rom: cannot open the PROM table '" + missing +
+                                     "' given by +polardot_prom=; the path is wrong";
+
+    // Each binary: the table is loaded; another by plusarg; a plusarg naming a
+    // missing file stops; with MEM_FILE gone, the run stops.
+    auto check_binary = [&](const std::string& exe, const char* tool) {
+        INFO(tool);
+        write_table(table, "abc", "123");
+        Result r = run(exe, dir);
+        INFO(r.output);
+        CHECK(r.status == 0);
+        CHECK(r.output.find("tb_rom: word0 abc word1 123") != std::string::npos);
+        r = run(exe + " +polardot_prom=" + other, dir);
+        INFO(r.output);
+        CHECK(r.status == 0);
+        CHECK(r.output.find("tb_rom: word0 5a5 word1 0f0") != std::string::npos);
+        r = run(exe + " +polardot_prom=" + missing, dir);
+        INFO(r.output);
+        CHECK(r.status != 0);
+        CHECK(r.output.find(from_plusarg) != std::string::npos);
+        CHECK(r.output.find("tb_rom: word0") == std::string::npos);
+        std::remove(table.c_str());
+        r = run(exe, dir);
+        INFO(r.output);
+        CHECK(r.status != 0);
+        CHECK(r.output.find(from_mem_file) != std::string::npos);
+        CHECK(r.output.find("tb_rom: word0") == std::string::npos);
+    };
+
+    SECTION("icarus") {
+        const Result c = run(std::string(POLARDOT_IVERILOG) + " -g2005 -o '" + dir.path +
+                                 "/rom.vvp' -s tb_rom '-Ptb_rom.MEM_FILE=\"" + table + "\"' " +
+                                 kRtl + "/polardot_check.v " + kRtl + "/polardot_rom.v " + tb_rom,
+                             dir);
+        INFO(c.output);
+        REQUIRE(c.status == 0);
+        check_binary(std::string(POLARDOT_VVP) + " -n '" + dir.path + "/rom.vvp'", "icarus");
+    }
+    SECTION("verilator") {
+        const Result c = run(std::string(POLARDOT_VERILATOR) + " --binary -O0 --Mdir '" + dir.path +
+                                 "/obj' -o tb_rom --top-module tb_rom " + params + " " + kRtl +
+                                 "/polardot_check.v " + kRtl + "/polardot_rom.v " + tb_rom,
+                             dir);
+        INFO(c.output);
+        REQUIRE(c.status == 0);
+        check_binary("'" + dir.path + "/obj/tb_rom'", "verilator");
+    }
+    SECTION("yosys") {
+        const Result r =
+            yosys({"polardot_fig2", {{"PROM_FILE", "\"" + missing + "\""}}, true}, dir);
+        INFO(r.output);
+        CHECK(r.status != 0);
+        CHECK(r.output.find("ERROR: Can not open file `" + missing + "` for \\$readmemh.") !=
+              std::string::npos);
+    }
+}
+
+TEST_CASE("polardot_mul is exact in every slicing, on every operand pair (Icarus)", "[elab]") {
+    // B_W from the smallest the blocks use (COS_W = 2) up, with the widths
+    // where ceil(B_W / CHUNKS) leaves the top slice no bit (5, 6, 9 at 4
+    // slices; 4, 7 at 3); A_W = 8 at B_W = 8 for a square case.
+    TempDir dir;
+    for (const auto& [a_w, b_w] :
+         {std::pair{4, 4}, std::pair{4, 5}, std::pair{4, 6}, std::pair{4, 7}, std::pair{4, 9},
+          std::pair{4, 10}, std::pair{8, 8}}) {
+        for (int chunks = 1; chunks <= 4; ++chunks) {
+            const std::string cmd =
+                std::string(POLARDOT_IVERILOG) + " -g2005 -o '" + dir.path + "/mul.vvp' -s tb_mul" +
+                " -Ptb_mul.A_W=" + std::to_string(a_w) + " -Ptb_mul.B_W=" + std::to_string(b_w) +
+                " -Ptb_mul.CHUNKS=" + std::to_string(chunks) + " " + kRtl + "/polardot_check.v " +
+                kRtl + "/polardot_pipereg.v " + kRtl + "/polardot_mul.v " + POLARDOT_ICARUS_DIR +
+                "/tb_mul.v && " + POLARDOT_VVP + " -n '" + dir.path + "/mul.vvp'";
+            const Result r = run(cmd, dir);
+            INFO(r.output);
+            const std::string want = "A_W " + std::to_string(a_w) + " B_W " + std::to_string(b_w) +
+                                     " CHUNKS " + std::to_string(chunks) + ": " +
+                                     std::to_string(1 << (a_w + b_w)) + " pairs, 0 errors";
+            CHECK(r.status == 0);
+            CHECK(r.output.find(want) != std::string::npos);
+        }
+    }
+}
