@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "polardot/output_file.hpp"
 #include "polardot/prom_locate.hpp"
 #include "polardot/sim/bench_cases.hpp"
 #include "polardot/sim/fig2_models.hpp"
@@ -27,8 +28,8 @@ int main(int argc, char** argv) {
     CLI::App app{
         "polardot-bench: results per second of the golden model and of the Verilated blocks\n"
         "(ANGLE_W=12, COS_W=12), bare and checked, with and without waveforms, on 1..N "
-        "threads.\nOne line per figure on standard output; exit 1 if a checked run "
-        "mismatched."};
+        "threads.\nOne line per figure on standard output (and, with --json FILE, a JSON "
+        "document);\nexit 1 if a checked run mismatched."};
     std::uint64_t count = 1000000;
     std::uint64_t trace_count = 100000;
     int reps = 5;
@@ -37,6 +38,7 @@ int main(int argc, char** argv) {
     std::vector<std::string> only;
     std::string trace_dir = ".";
     std::string input;
+    std::string json_path;
     app.add_option("--vectors", count, "random vectors per run")->check(CLI::Range(1, 100000000));
     app.add_option("--trace-vectors", trace_count, "vectors per run with a waveform")
         ->check(CLI::Range(1, 10000000));
@@ -55,14 +57,18 @@ int main(int argc, char** argv) {
         ->check(CLI::ExistingFile);
     app.add_option("--trace-dir", trace_dir, "where the VCD and FST runs write (overwritten)")
         ->check(CLI::ExistingDirectory);
+    app.add_option("--json", json_path,
+                   "also write every figure to FILE as JSON (docs/formats.md), - for standard "
+                   "output");
     std::string prom_dir;
     polardot::add_prom_dir_option(app, prom_dir);
     if (const int rc = polardot::parse_command_line(app, argc, argv, "polardot-bench"); rc >= 0) {
         return rc;
     }
-    try {  // PROM1's table, found and checked before anything runs
+    try {  // PROM1's table and the JSON's path, checked before anything runs
         polardot::set_prom_dir(prom_dir);
         (void)polardot::prom_table(kWidths);
+        if (!json_path.empty()) polardot::check_writable_target(json_path);
     } catch (const std::exception& e) {
         std::cerr << "polardot-bench: " << e.what() << '\n';
         return 2;
@@ -161,6 +167,22 @@ int main(int argc, char** argv) {
     for (const BenchFigure& f : figures) {
         print_figure(std::cout, f);
         all_passed = all_passed && f.passed;
+    }
+    if (!json_path.empty()) {
+        const bool traces = wanted("vcd") || wanted("fst");
+        const BenchRunInfo run{"polardot-bench",
+                               "",
+                               kWidths,
+                               count,
+                               traces ? static_cast<std::uint64_t>(traced.size()) : 0,
+                               seed,
+                               rounds};
+        try {
+            write_bench_json(json_path, run, figures);
+        } catch (const std::exception& e) {
+            std::cerr << "polardot-bench: " << e.what() << '\n';
+            return 2;
+        }
     }
     return all_passed ? 0 : 1;
 }

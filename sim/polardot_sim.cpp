@@ -39,6 +39,7 @@ int run(const polardot::sim::SimOptions& o, std::vector<polardot::AngleVector> v
     dut.harness().close_trace();
     files.commit();
     sim::print_summary(std::cerr, "polardot-sim", Design::kTitle, kWidths, input, report);
+    files.write_summary("polardot-sim", kWidths, input, report);
     return report.passed() ? 0 : 1;
 }
 

@@ -47,6 +47,7 @@ int run(const polardot::sim::SimOptions& o, std::vector<polardot::AngleVector> v
     files.commit();
     sim::print_summary(std::cerr, "polardot-sim-sc", std::string(Design::kTitle) + ", SystemC",
                        kWidths, input, report);
+    files.write_summary("polardot-sim-sc", kWidths, input, report);
     return report.passed() && bench.done() ? 0 : 1;
 }
 

@@ -7,18 +7,25 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <tuple>
 #include <utility>
 #include <vector>
 
+#include "json_reader.hpp"
+#include "polardot/accuracy.hpp"
+#include "polardot/formulas.hpp"
 #include "polardot/golden.hpp"
 #include "polardot/prom_hex.hpp"
 #include "polardot/prom_locate.hpp"
+#include "polardot/sim/bench_figure.hpp"
 #include "polardot/sim/cli.hpp"
 #include "polardot/sim/fig2_dut.hpp"
 #include "polardot/sim/fig2_models.hpp"
@@ -92,9 +99,9 @@ TEST_CASE("polardot-sim: --help names every option") {
     TempDir t;
     const Run r = run(t, "--help");
     CHECK(r.status == 0);
-    for (const char* opt :
-         {"--input", "--units", "--random", "--seed", "--output", "--vcd", "--stall-in",
-          "--stall-out", "--corners", "--trace-from", "--trace-to", "--fst", "--burst"}) {
+    for (const char* opt : {"--input", "--units", "--random", "--seed", "--output", "--vcd",
+                            "--stall-in", "--stall-out", "--corners", "--trace-from", "--trace-to",
+                            "--fst", "--burst", "--summary-json"}) {
         CAPTURE(opt);
         CHECK(r.out.find(opt) != std::string::npos);
     }
@@ -586,4 +593,244 @@ TEST_CASE("Harness: the model loads the table given as +polardot_prom=, not the 
     std::string zeros = "// zeros\n";
     for (std::uint32_t r = 0; r < w.quarter(); ++r) zeros += "000\n";
     CHECK(one_dot(t.write("zeros.hex", zeros), v) == 0);
+}
+
+// ---------------------------------------------------------------- JSON for the scripts
+
+namespace {
+
+using tb::JsonReader;
+using tb::JsonValue;
+
+JsonValue read_json(const std::string& path) {
+    const std::string text = read_file(path);
+    INFO(path << ":\n" << text);
+    REQUIRE_FALSE(text.empty());
+    return JsonReader::parse(text);
+}
+
+double relative_gap(double a, double b) {
+    return std::fabs(a - b) / std::max(std::fabs(b), 1e-300);
+}
+
+// The text lines of polardot-bench, as a person reads them.
+struct TextFigure {
+    std::string name;
+    std::uint64_t results;
+    double median, min, max;
+    std::size_t reps;
+    bool passed;
+    std::string fingerprint;
+};
+
+std::vector<TextFigure> text_figures(const std::string& out) {
+    static const std::regex line(
+        R"(bench (\S+) +results +(\d+) +median +(\S+)/s +min +(\S+)/s +max +(\S+)/s +reps +(\d+) +(PASS|FAIL) +fingerprint +([0-9a-f]{16}))");
+    std::vector<TextFigure> figs;
+    for (auto it = std::sregex_iterator(out.begin(), out.end(), line); it != std::sregex_iterator();
+         ++it) {
+        const std::smatch& m = *it;
+        figs.push_back({m[1], std::stoull(m[2]), std::stod(m[3]), std::stod(m[4]), std::stod(m[5]),
+                        std::stoul(m[6]), m[7] == "PASS", m[8]});
+    }
+    return figs;
+}
+
+// A figure of a --json document against its text line and its own rates.
+void check_figure(const JsonValue& f, const TextFigure& t, std::size_t reps) {
+    CAPTURE(t.name);
+    CHECK(f.at("name").text == t.name);
+    CHECK(f.at("results").number == static_cast<double>(t.results));
+    CHECK(f.at("fingerprint").text == t.fingerprint);
+    CHECK(f.at("passed").is(JsonValue::Kind::boolean));
+    CHECK(f.at("passed").boolean == t.passed);
+    CHECK(f.at("reps").number == static_cast<double>(reps));
+    // The text shows 5 significant digits of the same numbers.
+    CHECK(relative_gap(f.at("median").number, t.median) < 1e-4);
+    CHECK(relative_gap(f.at("min").number, t.min) < 1e-4);
+    CHECK(relative_gap(f.at("max").number, t.max) < 1e-4);
+    const auto& rates = f.at("rates").items;
+    REQUIRE(rates.size() == reps);
+    std::vector<double> r;
+    for (const JsonValue& v : rates) r.push_back(v.number);
+    std::sort(r.begin(), r.end());
+    CHECK(f.at("min").number == r.front());
+    CHECK(f.at("max").number == r.back());
+    CHECK(f.at("median").number ==
+          (reps % 2 ? r[reps / 2] : 0.5 * (r[reps / 2 - 1] + r[reps / 2])));
+}
+
+}  // namespace
+
+TEST_CASE("polardot-bench --json: the figures of the text lines, with the golden fingerprint") {
+    TempDir t;
+    const std::string json = t.path("bench.json");
+    const Run r =
+        run(t,
+            "--vectors 300 --trace-vectors 40 --reps 3 --seed 4 --only golden --only bare "
+            "--only check --only vcd --trace-dir '" +
+                t.path("") + "' --json '" + json + "'",
+            "", POLARDOT_BENCH_EXE);
+    INFO(r.out << r.err);
+    REQUIRE(r.status == 0);
+    const std::vector<TextFigure> text = text_figures(r.out);
+    REQUIRE(text.size() == 9);  // golden; bare and bare4, check, vcd: pipe and seq each
+    const JsonValue doc = read_json(json);
+    CHECK(doc.at("tool").text == "polardot-bench");
+    CHECK(doc.at("version").text == POLARDOT_PROJECT_VERSION);
+    CHECK(doc.at("vectors").number == 300);
+    CHECK(doc.at("trace_vectors").number == 40);
+    CHECK(doc.at("seed").number == 4);
+    CHECK(doc.at("reps").number == 3);
+    CHECK(doc.at("angle_w").number == 12);
+    CHECK(doc.at("passed").boolean);
+    const auto& figs = doc.at("figures").items;
+    REQUIRE(figs.size() == text.size());
+    for (std::size_t i = 0; i < figs.size(); ++i) check_figure(figs[i], text[i], 3);
+    // The fingerprint is the golden model's result stream on the same
+    // vectors, computed here: 16 hex digits of the very value.
+    const Widths w{12, 12};
+    const GoldenModel golden(w);
+    sim::Fingerprint fp;
+    for (const AngleVector& v : sim::random_vectors(w, 300, 4)) fp.add(golden.dot(v));
+    CHECK(figs[0].at("name").text == "golden");
+    CHECK(figs[0].at("fingerprint").text == json_hex(fp.value()));
+    CHECK(figs[1].at("fingerprint").text == json_hex(fp.value()));  // bare/pipe: the same stream
+}
+
+TEST_CASE("polardot-bench --json: an unwritable path fails before any figure is timed") {
+    TempDir t;
+    const Run r = run(t, "--vectors 10 --reps 1 --only golden --json /nonexistent-dir/b.json", "",
+                      POLARDOT_BENCH_EXE);
+    CHECK(r.status == 2);
+    CHECK(r.err.find("cannot write /nonexistent-dir/b.json") != std::string::npos);
+    CHECK(r.out.find("bench golden") == std::string::npos);
+}
+
+TEST_CASE("polardot-accuracy --json: every sweep, equal to the library's") {
+    TempDir t;
+    const std::string json = t.path("acc.json");
+    const Run r = run(t,
+                      "--formula all --angle-w 6 --cos-w 8 --exhaustive --random 2000 --seed 3 "
+                      "--threads 2 --json '" +
+                          json + "'",
+                      "", POLARDOT_ACCURACY_EXE);
+    INFO(r.out << r.err);
+    REQUIRE(r.status == 0);
+    const JsonValue doc = read_json(json);
+    CHECK(doc.at("tool").text == "polardot-accuracy");
+    CHECK(doc.at("angle_w").number == 6);
+    CHECK(doc.at("cos_w").number == 8);
+    const auto& sweeps = doc.at("sweeps").items;
+    REQUIRE(sweeps.size() == 2 * kFormulas.size());
+    const Widths w{6, 8};
+    std::size_t i = 0;
+    for (const Formula f : kFormulas) {
+        const bool golden = f == Formula::paper;
+        for (const char* mode : {"exhaustive", "random"}) {
+            CAPTURE(formula_name(f), mode);
+            const JsonValue& s = sweeps[i++];
+            const bool exh = std::string(mode) == "exhaustive";
+            const AccuracyResult want =
+                exh ? (golden ? sweep_exhaustive(w, 2) : sweep_formula_exhaustive(f, w, 2))
+                    : (golden ? sweep_random(w, 2000, 3) : sweep_formula_random(f, w, 2000, 3));
+            CHECK(s.at("formula").text == formula_name(f));
+            CHECK(s.at("mode").text == mode);
+            CHECK(s.at("vectors").number == static_cast<double>(want.vectors));
+            CHECK(s.at("worst").number == want.worst_lsb);
+            CHECK(relative_gap(s.at("rms").number, want.rms_lsb()) < 1e-12);
+            const JsonValue& at = s.at("at");
+            CHECK(at.at("alpha_n").number == want.worst_at.alpha_n);
+            CHECK(at.at("beta_n").number == want.worst_at.beta_n);
+            CHECK(at.at("alpha_l").number == want.worst_at.alpha_l);
+            CHECK(at.at("beta_l").number == want.worst_at.beta_l);
+            CHECK(s.at("seconds").number >= 0.0);
+        }
+    }
+    // The text lines are unchanged beside it: one per sweep.
+    CHECK(std::count(r.out.begin(), r.out.end(), '\n') == static_cast<long>(sweeps.size()));
+}
+
+TEST_CASE("polardot-accuracy --list-formulas --json: the formulas' metadata from formulas.hpp") {
+    TempDir t;
+    const std::string json = t.path("formulas.json");
+    const Run r = run(t, "--list-formulas --json '" + json + "'", "", POLARDOT_ACCURACY_EXE);
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    const JsonValue doc = read_json(json);
+    const auto& list = doc.at("formulas").items;
+    REQUIRE(list.size() == kFormulas.size());
+    for (std::size_t i = 0; i < list.size(); ++i) {
+        const Formula f = kFormulas[i];
+        const JsonValue& e = list[i];
+        CAPTURE(formula_name(f));
+        CHECK(e.at("name").text == formula_name(f));
+        CHECK(e.at("equation").text == formula_equation(f));
+        CHECK(e.at("text").text == formula_text(f));
+        CHECK(e.at("lookups").number == formula_lookups(f));
+        CHECK(e.at("multipliers").number == formula_multipliers(f));
+        const FormulaOperations p = paper_operations(f);
+        const JsonValue& ops = e.at("paper_operations");
+        CHECK(ops.at("mult").number == p.multiplications);
+        CHECK(ops.at("shift").number == p.shifts);
+        CHECK(ops.at("incr").number == p.increments);
+        CHECK(ops.at("add").number == p.additions);
+        CHECK(ops.at("cos").number == p.cosines);
+        // The models' arithmetic has the multipliers the paper counts, and
+        // each formula reads as many cosines as it looks up.
+        CHECK(p.multiplications == formula_multipliers(f));
+        CHECK(p.cosines == formula_lookups(f));
+        // The text listing names it too.
+        CHECK(r.out.find(std::string(formula_text(f)) + "\n") != std::string::npos);
+    }
+    CHECK(run(t, "--list-formulas --json /nonexistent-dir/f.json", "", POLARDOT_ACCURACY_EXE)
+              .status == 2);
+}
+
+TEST_CASE("polardot-sim, polardot-sim-sc --summary-json: the summary's figures") {
+    TempDir t;
+    for (const char* exe : {POLARDOT_SIM_EXE, POLARDOT_SIM_SC_EXE}) {
+        CAPTURE(exe);
+        const std::string json = t.path("summary.json");
+        const Run r =
+            run(t, "--design pipe --random 500 --seed 2 --summary-json '" + json + "'", "", exe);
+        INFO(r.err);
+        REQUIRE(r.status == 0);
+        const JsonValue doc = read_json(json);
+        const bool sc = std::string(exe) == POLARDOT_SIM_SC_EXE;
+        CHECK(doc.at("tool").text == (sc ? "polardot-sim-sc" : "polardot-sim"));
+        CHECK(doc.at("design").text == "pipe");
+        CHECK(doc.at("vectors").number == 500);
+        CHECK(doc.at("results").number == 500);
+        CHECK(doc.at("mismatches").number == 0);
+        CHECK(doc.at("cycle_mismatches").number == 0);
+        CHECK(doc.at("passed").boolean);
+        CHECK(doc.at("input_units").text == "code (generated vectors: --corners, --random)");
+        const double rate = doc.at("results_per_second").number;
+        CHECK(rate > 0);
+        CHECK(relative_gap(rate, 500 / doc.at("seconds").number) < 1e-9);
+        // The text summary shows the same run.
+        char line[64];
+        std::snprintf(line, sizeof line, "clocks per result   %.2f\n",
+                      doc.at("clocks_per_result").number);
+        CHECK(r.err.find(line) != std::string::npos);
+        std::snprintf(line, sizeof line, "results per second  %.3g (", rate);
+        CHECK(r.err.find(line) != std::string::npos);
+        std::snprintf(line, sizeof line, "rms error           %.3f LSB\n",
+                      doc.at("rms_lsb").number);
+        CHECK(r.err.find(line) != std::string::npos);
+    }
+    const Run bad = run(t, "--random 5 --summary-json /nonexistent-dir/s.json");
+    CHECK(bad.status == 2);
+    CHECK(bad.err.find("cannot write /nonexistent-dir/s.json") != std::string::npos);
+    CHECK(bad.err.find("PASS") == std::string::npos);
+}
+
+TEST_CASE("tb JsonReader: malformed documents are errors") {
+    CHECK(JsonReader::parse(R"({"a": [1, -2.5e3, true, null, "x\"y"]})").at("a").items.size() == 5);
+    for (const char* bad : {"", "{", R"({"a": 1,})", R"({"a" 1})", "[1 2]", "01", "1.", "nan",
+                            R"({"a": 1, "a": 2})", "{} x", R"(["tab	inside"])"}) {
+        CAPTURE(bad);
+        CHECK_THROWS_AS(JsonReader::parse(bad), tb::JsonError);
+    }
 }

@@ -40,6 +40,39 @@ const char* formula_equation(Formula f) {
     return "?";
 }
 
+const char* formula_text(Formula f) {
+    switch (f) {
+        case Formula::cartesian:
+            return "Nx Lx + Ny Ly + Nz Lz";
+        case Formula::kim:
+            return "cos aN cos aL cos(bL - bN) + sin aN sin aL";
+        case Formula::ikedo:
+            return "cos(aL - aN) + cos aN cos aL [cos(bL - bN) - 1] (corrected)";
+        case Formula::product_to_sum:
+            return "1/2 (G1 + G2) C + 1/2 (G1 - G2)";
+        case Formula::paper:
+            return "1/2 (G1 + G2) (C + 1) - G2";
+    }
+    return "?";
+}
+
+FormulaOperations paper_operations(Formula f) {
+    // multiplications, shifts, increments, additions, cosines
+    switch (f) {
+        case Formula::cartesian:
+            return {3, 0, 0, 2, 0};
+        case Formula::kim:
+            return {3, 0, 0, 2, 5};
+        case Formula::ikedo:
+            return {2, 0, 1, 3, 4};
+        case Formula::product_to_sum:
+            return {1, 2, 0, 6, 3};
+        case Formula::paper:
+            return {1, 1, 1, 5, 3};
+    }
+    return {};
+}
+
 std::optional<Formula> parse_formula(const std::string& name) {
     for (Formula f : kFormulas) {
         if (name == formula_name(f)) return f;

@@ -5,6 +5,9 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "polardot/output_file.hpp"
+#include "polardot/tool_cli.hpp"
+
 namespace polardot::sim {
 
 void print_figure(std::ostream& os, const BenchFigure& f) {
@@ -16,6 +19,51 @@ void print_figure(std::ostream& os, const BenchFigure& f) {
                   f.lowest(), f.highest(), f.rates.size(), f.passed ? "PASS" : "FAIL",
                   static_cast<unsigned long long>(f.fingerprint));
     os << line << std::flush;
+}
+
+void write_figure_json(JsonWriter& json, const BenchFigure& f) {
+    json.begin_object();
+    json.field("name", f.name);
+    json.field("results", f.results);
+    json.field("median", f.median());
+    json.field("min", f.lowest());
+    json.field("max", f.highest());
+    json.field("reps", static_cast<std::uint64_t>(f.rates.size()));
+    json.field("passed", f.passed);
+    json.field("fingerprint", json_hex(f.fingerprint));
+    json.key("rates");
+    json.begin_array();
+    for (const double r : f.rates) json.number(r);
+    json.end_array();
+    json.end_object();
+}
+
+void write_bench_json(const std::string& path, const BenchRunInfo& run,
+                      const std::vector<BenchFigure>& figures) {
+    OutputFile file(path);
+    JsonWriter json(file.stream());
+    json.begin_object();
+    json.field("tool", run.tool);
+    json.field("version", project_version());
+    if (!run.variant.empty()) json.field("variant", run.variant);
+    json.field("angle_w", run.widths.angle_w);
+    json.field("cos_w", run.widths.cos_w);
+    json.field("vectors", run.vectors);
+    json.field("trace_vectors", run.trace_vectors);
+    json.field("seed", run.seed);
+    json.field("reps", run.reps);
+    bool passed = true;
+    json.key("figures");
+    json.begin_array();
+    for (const BenchFigure& f : figures) {
+        write_figure_json(json, f);
+        passed = passed && f.passed;
+    }
+    json.end_array();
+    json.field("passed", passed);
+    json.end_object();
+    json.finish();
+    file.commit();
 }
 
 void merge_repetition(std::vector<BenchFigure>& all, const BenchFigure& f) {

@@ -38,6 +38,9 @@ void add_sim_options(CLI::App& app, SimOptions& o) {
     app.add_option("-o,--output", o.output,
                    "write the results as CSV (alpha_n,beta_n,alpha_l,beta_l,dot_code,dot) "
                    "to FILE, or - for standard output");
+    app.add_option("--summary-json", o.summary_json,
+                   "also write the summary to FILE as JSON (docs/formats.md), - for standard "
+                   "output");
     auto* vcd = app.add_option("--vcd", o.vcd, "dump the waveforms of the run to a VCD file");
     auto* fst = app.add_option("--fst", o.fst, "dump the waveforms of the run to an FST file");
     vcd->excludes(fst);
@@ -158,9 +161,10 @@ TraceWindow trace_window(const SimOptions& o) {
     return w;
 }
 
-RunOutputs::RunOutputs(const SimOptions& o) {
+RunOutputs::RunOutputs(const SimOptions& o) : summary_path_(o.summary_json), design_(o.design) {
     if (!o.output.empty()) csv_ = std::make_unique<OutputFile>(o.output);
     if (o.tracing()) check_writable_target(o.trace_path());
+    if (!summary_path_.empty()) check_writable_target(summary_path_);
 }
 
 void RunOutputs::attach(StreamOptions& so, int cos_w) {
@@ -174,6 +178,14 @@ void RunOutputs::attach(StreamOptions& so, int cos_w) {
 
 void RunOutputs::commit() {
     if (csv_) csv_->commit();
+}
+
+void RunOutputs::write_summary(const std::string& program, const Widths& widths,
+                               const RunInput& input, const StreamReport& report) const {
+    if (summary_path_.empty()) return;
+    OutputFile file(summary_path_);
+    write_summary_json(file.stream(), program, design_, widths, input, report);
+    file.commit();
 }
 
 }  // namespace polardot::sim

@@ -4,6 +4,9 @@
 #include <cmath>
 #include <cstdio>
 
+#include "polardot/json_writer.hpp"
+#include "polardot/tool_cli.hpp"
+
 namespace polardot::sim {
 
 namespace {
@@ -11,6 +14,12 @@ std::string fmt(const char* format, double value) {
     char buf[64];
     std::snprintf(buf, sizeof buf, format, value);
     return buf;
+}
+}  // namespace
+
+namespace {
+double results_per_second(const StreamReport& r) {
+    return r.seconds > 0 ? static_cast<double>(r.results) / r.seconds : 0.0;
 }
 }  // namespace
 
@@ -34,12 +43,43 @@ void print_summary(std::ostream& out, const std::string& program, const std::str
         << fmt("%.3g", r.error.worst_lsb * lsb) << ") vs double precision, at "
         << format_vector(r.error.worst_vector) << '\n';
     out << "  rms error           " << fmt("%.3f", r.error.rms_lsb()) << " LSB\n";
-    out << "  results per second  "
-        << fmt("%.3g", r.seconds > 0 ? static_cast<double>(r.results) / r.seconds : 0.0) << " ("
+    out << "  results per second  " << fmt("%.3g", results_per_second(r)) << " ("
         << fmt("%.3f", r.seconds) << " s)\n";
     for (const auto& f : r.failures) out << "  FAIL " << f << '\n';
     out << (r.passed() ? "PASS" : "FAIL") << ": " << r.results << " results, " << r.mismatches
         << " mismatches\n";
+}
+
+void write_summary_json(std::ostream& out, const std::string& program, const std::string& design,
+                        const Widths& widths, const RunInput& input, const StreamReport& r) {
+    JsonWriter json(out);
+    json.begin_object();
+    json.field("tool", program);
+    json.field("version", project_version());
+    json.field("design", design);
+    json.field("angle_w", widths.angle_w);
+    json.field("cos_w", widths.cos_w);
+    json.field("input_units", input.units);
+    json.field("prom_table", input.prom_table);
+    json.field("vectors", r.vectors);
+    json.field("results", r.results);
+    json.field("clocks", r.clocks);
+    json.field("clocks_per_result", r.clocks_per_result());
+    json.field("input_gap_clocks", r.in_gap_clocks);
+    json.field("output_stall_clocks", r.out_stall_clocks);
+    json.field("mismatches", r.mismatches);
+    json.field("cycle_mismatches", r.cycle_mismatches);
+    json.field("protocol_errors", r.protocol_errors);
+    json.field("spurious", r.spurious);
+    json.field("lost", r.lost);
+    json.field("worst_lsb", r.error.worst_lsb);
+    json.field("worst_at", format_vector(r.error.worst_vector));
+    json.field("rms_lsb", r.error.rms_lsb());
+    json.field("seconds", r.seconds);
+    json.field("results_per_second", results_per_second(r));
+    json.field("passed", r.passed());
+    json.end_object();
+    json.finish();
 }
 
 }  // namespace polardot::sim

@@ -27,6 +27,24 @@ inline constexpr std::array<Formula, 5> kFormulas{Formula::cartesian, Formula::k
 // Short names ("cart", "kim", "ikedo", "pts", "paper") and the paper's numbers.
 const char* formula_name(Formula f);
 const char* formula_equation(Formula f);  // "(1)", "(2)", ...
+// The formula as the cost study prints it ("1/2 (G1 + G2) (C + 1) - G2"; (3)
+// in its corrected form), in the names of docs/formats.md.
+const char* formula_text(Formula f);
+
+// The operations of one result as the paper counts them: it states the
+// count of (7) (one multiplication, one wired shift, one increment, five
+// additions, three cosines) and the multiplications and trigonometric
+// functions of (2) and (3); the other entries are counted from the formulas
+// as printed (for (3) its corrected form).  docs/hardware.md puts them
+// beside what Yosys finds in each formula's RTL.
+struct FormulaOperations {
+    int multiplications = 0;
+    int shifts = 0;
+    int increments = 0;
+    int additions = 0;
+    int cosines = 0;
+};
+FormulaOperations paper_operations(Formula f);
 std::optional<Formula> parse_formula(const std::string& name);
 // Cosine reads per result (0 for Cartesian) and multipliers in the arithmetic.
 constexpr int formula_lookups(Formula f) {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "polardot/golden.hpp"
+#include "polardot/json_writer.hpp"
 
 namespace polardot::sim {
 
@@ -55,8 +56,30 @@ struct BenchFigure {
 // appends it): rates add up, a failure or a different fingerprint fails it.
 void merge_repetition(std::vector<BenchFigure>& all, const BenchFigure& f);
 
-// One line a script can read: name, results, median, min, max, reps, pass.
+// One line a person reads: name, results, median, min, max, reps, pass.
 void print_figure(std::ostream& os, const BenchFigure& f);
+
+// What a run of polardot-bench or of a bench variant was asked to do, for
+// the head of its --json document.
+struct BenchRunInfo {
+    std::string tool;     // "polardot-bench", "polardot-bench-variant"
+    std::string variant;  // the variant's name ("project", ...); "" for polardot-bench
+    Widths widths;
+    std::uint64_t vectors = 0;        // per figure without a waveform
+    std::uint64_t trace_vectors = 0;  // per figure with one (0: none run)
+    std::uint64_t seed = 0;
+    int reps = 0;  // repetitions of every figure (polardot-bench: rounds)
+};
+
+// One figure as a JSON object: name, results, median, min, max, reps,
+// passed, fingerprint (16 hex digits) and the rate of every repetition.
+void write_figure_json(JsonWriter& json, const BenchFigure& f);
+
+// The --json document of a run (docs/formats.md, "polardot-bench --json"):
+// the run's parameters, then "figures", one object each, and "passed".
+// Written through OutputFile; throws WriteError.
+void write_bench_json(const std::string& path, const BenchRunInfo& run,
+                      const std::vector<BenchFigure>& figures);
 
 // One repetition as the timed function sees it: it sets `passed`, and calls
 // start_clock() once its set-up (building the model, loading PROM1) is

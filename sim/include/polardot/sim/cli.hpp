@@ -15,6 +15,7 @@
 #include "polardot/output_file.hpp"
 #include "polardot/sim/stimulus.hpp"
 #include "polardot/sim/stream.hpp"
+#include "polardot/sim/summary.hpp"
 #include "polardot/sim/trace_window.hpp"
 
 namespace polardot::sim {
@@ -29,6 +30,7 @@ struct SimOptions {
     std::uint64_t seed = 1;
     bool corners = false;
     std::string output;
+    std::string summary_json;  // --summary-json: the summary as JSON too
     std::string vcd;
     std::string fst;
     std::uint64_t trace_from = 0;
@@ -65,18 +67,26 @@ TraceWindow trace_window(const SimOptions& o);
 
 // The result CSV of a run, through the output layer (output_file.hpp): it
 // appears under its name only when commit() succeeds.  The waveform goes
-// through the same layer in the harness (open_trace / close_trace).
+// through the same layer in the harness (open_trace / close_trace), and so
+// does the --summary-json file.
 class RunOutputs {
 public:
-    // Opens the CSV and checks that the waveform's path can be written, so
-    // that a bad path fails before the run; throws WriteError.
+    // Opens the CSV and checks that the waveform's and the summary's paths
+    // can be written, so that a bad path fails before the run; throws
+    // WriteError.
     explicit RunOutputs(const SimOptions& o);
     // Writes the header now; on_result() appends a line per result.
     void attach(StreamOptions& so, int cos_w);
     void commit();  // throws WriteError
+    // With --summary-json FILE: the summary as JSON (write_summary_json),
+    // written and committed; throws WriteError.  Without: nothing.
+    void write_summary(const std::string& program, const Widths& widths, const RunInput& input,
+                       const StreamReport& report) const;
 
 private:
     std::unique_ptr<OutputFile> csv_;
+    std::string summary_path_;
+    std::string design_;
 };
 
 }  // namespace polardot::sim

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// The run summary polardot-sim prints on standard error.
+// The run summary polardot-sim prints on standard error, and the same as
+// JSON (--summary-json FILE).
 #pragma once
 
 #include <ostream>
@@ -19,5 +20,11 @@ struct RunInput {
 // input's unit and the PROM table.
 void print_summary(std::ostream& out, const std::string& program, const std::string& design,
                    const Widths& widths, const RunInput& input, const StreamReport& report);
+
+// The summary's figures as one JSON object (docs/formats.md,
+// "--summary-json"): tool, design ("seq", "pipe"), widths, the counts, the
+// errors, seconds, results_per_second and passed.
+void write_summary_json(std::ostream& out, const std::string& program, const std::string& design,
+                        const Widths& widths, const RunInput& input, const StreamReport& report);
 
 }  // namespace polardot::sim
