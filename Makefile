@@ -130,12 +130,14 @@ render: build
 	python3 scripts/docs.py write --build $(BUILD) --only render-summary --only render-caption
 
 # The cost study (docs/hardware.md): synth/cost.sh on every block with place
-# and route, then the accuracy sweeps, the operation counts and the chart.
+# and route, then the accuracy sweeps, the operation counts and the chart;
+# the run's data in docs/hardware.json (report.py --render-from rewrites the
+# page from it).
 report: build
 	bash synth/cost.sh --out $(BUILD)/cost --jobs $(JOBS)
 	bash synth/cost.sh --sweep --out $(BUILD)/cost-sweep --jobs $(JOBS)
 	python3 scripts/report.py --build $(BUILD) --cost $(BUILD)/cost --sweep $(BUILD)/cost-sweep \
-	  --out docs/hardware.md --png docs/hardware.png
+	  --out docs/hardware.md --png docs/hardware.png --json docs/hardware.json
 	python3 scripts/docs.py write --build $(BUILD) --only cost-summary
 
 # Performance (docs/performance.md): every figure the median of repeated

@@ -18,6 +18,13 @@ same machine at the same time.  What it runs:
 
 The record of the last `make verify-exhaustive` (docs/verify-exhaustive.json,
 written by --record-verify) is included as it stands.
+
+The tools are read through their JSON (polardot-bench --json,
+polardot-sim --summary-json; scripts/tooljson.py), the RTL files through
+rtl/blocks.json (scripts/blocks.py), and the page is
+scripts/templates/performance.md.j2 filled with the figures; every verdict
+and every word that depends on a figure is computed here (targets(),
+phrases()).
 """
 
 import argparse
@@ -36,19 +43,16 @@ import tempfile
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import blocks  # noqa: E402  (scripts/blocks.py: rtl/blocks.json)
+import pages  # noqa: E402  (scripts/pages.py: the templates)
+import tooljson  # noqa: E402  (scripts/tooljson.py: the tools' JSON)
 from docs import write_atomic  # noqa: E402  (scripts/docs.py: temporary, fsync, rename)
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-RTL = os.path.join(ROOT, "rtl")
 VERIFY_RECORD = os.path.join(ROOT, "docs", "verify-exhaustive.json")
-# The RTL files tb_polardot.v instantiates (as tb/test_icarus.cpp compiles them).
-ICARUS_RTL = ["polardot_check", "polardot_rom", "polardot_cos", "polardot_pipereg", "polardot_mul",
-              "polardot_combine", "polardot_fig2", "polardot_pipe", "polardot_lookups",
-              "polardot_outstage", "polardot_combine_kim", "polardot_combine_ikedo",
-              "polardot_combine_pts", "polardot_kim", "polardot_ikedo", "polardot_pts",
-              "polardot_paper", "polardot_paper_fast"]
-FIGURE = re.compile(r"bench (\S+) +results +(\d+) +median +(\S+)/s +min +(\S+)/s +max +(\S+)/s"
-                    r" +reps +(\d+) +(PASS|FAIL) +fingerprint +([0-9a-f]+)")
+# The blocks polardot-bench times (rtl/blocks.json): the Fig. 2 block ("seq"
+# in the figures' names) and the pipelined one.
+SEQ_BLOCK, PIPE_BLOCK = "fig2", "pipe"
 
 
 def log(msg):
@@ -72,6 +76,24 @@ def first_line(cmd):
 
 
 # ------------------------------------------------------------ machine and tools
+def lscpu_fields():
+    """lscpu --json as field -> value ("Socket(s)" -> "1"), nested fields
+    included; {} without lscpu."""
+    if not shutil.which("lscpu"):
+        return {}
+    r = subprocess.run(["lscpu", "--json"], capture_output=True, text=True)
+    try:
+        entries = json.loads(r.stdout)["lscpu"]
+    except (ValueError, KeyError):
+        return {}
+    fields = {}
+    while entries:
+        e = entries.pop(0)
+        fields[e.get("field", "").rstrip(":")] = e.get("data")
+        entries.extend(e.get("children", []))
+    return fields
+
+
 def machine():
     m = {"cpu": "unknown", "logical_cpus": os.cpu_count(),
          "usable_cpus": len(os.sched_getaffinity(0))}
@@ -83,13 +105,12 @@ def machine():
                     break
     except OSError:
         pass
-    lscpu = subprocess.run(["lscpu"], capture_output=True, text=True).stdout if shutil.which("lscpu") else ""
+    lscpu = lscpu_fields()
     for key, name in (("Thread(s) per core", "threads_per_core"), ("Core(s) per socket", "cores_per_socket"),
                       ("Socket(s)", "sockets"), ("Hypervisor vendor", "hypervisor"),
                       ("L2 cache", "l2"), ("L3 cache", "l3")):
-        mm = re.search(r"^%s:\s+(.+)$" % re.escape(key), lscpu, re.M)
-        if mm:
-            m[name] = mm.group(1).strip()
+        if lscpu.get(key):
+            m[name] = lscpu[key]
     try:
         with open("/proc/meminfo") as f:
             kb = int(f.readline().split()[1])
@@ -97,10 +118,8 @@ def machine():
     except (OSError, ValueError, IndexError):
         pass
     try:
-        with open("/etc/os-release") as f:
-            mm = re.search(r'^PRETTY_NAME="?([^"\n]+)', f.read(), re.M)
-            m["os"] = mm.group(1) if mm else platform.platform()
-    except OSError:
+        m["os"] = platform.freedesktop_os_release()["PRETTY_NAME"]
+    except (OSError, KeyError):
         m["os"] = platform.platform()
     m["kernel"] = platform.release()
     return m
@@ -129,22 +148,26 @@ def tools():
 
 
 # ------------------------------------------------------------ the runs
-def parse_figures(text):
-    figs = {}
-    for m in FIGURE.finditer(text):
-        figs[m.group(1)] = {"results": int(m.group(2)), "median": float(m.group(3)),
-                            "min": float(m.group(4)), "max": float(m.group(5)),
-                            "reps": int(m.group(6)), "passed": m.group(7) == "PASS",
-                            "fingerprint": m.group(8)}
-    return figs
+def run_json(cmd, path, parse):
+    """Runs a tool that writes JSON to `path` (its --json or --summary-json
+    FILE), returns what `parse` (scripts/tooljson.py) reads from it."""
+    run(cmd)
+    with open(path) as f:
+        text = f.read()
+    os.remove(path)
+    try:
+        return parse(text, os.path.basename(cmd[0]) + " JSON")
+    except tooljson.ToolOutputError as e:
+        sys.exit("bench: %s" % e)
 
 
 def bench_main(build, args, tmp):
     log("polardot-bench: golden, bare, sweep, check, VCD, FST, threads (%d rounds)" % args.reps)
-    out = run([os.path.join(build, "polardot-bench"), "--vectors", str(args.vectors),
-               "--trace-vectors", str(args.trace_vectors), "--reps", str(args.reps),
-               "--threads", "2", "--trace-dir", tmp])
-    figs = parse_figures(out)
+    out = os.path.join(tmp, "bench.json")
+    figs = run_json([os.path.join(build, "polardot-bench"), "--vectors", str(args.vectors),
+                     "--trace-vectors", str(args.trace_vectors), "--reps", str(args.reps),
+                     "--threads", "2", "--trace-dir", tmp, "--json", out], out,
+                    tooljson.bench_figures)
     sizes = {}
     for name in ("bench-pipe.vcd", "bench-seq.vcd", "bench-pipe.fst", "bench-seq.fst"):
         path = os.path.join(tmp, name)
@@ -173,20 +196,22 @@ def bench_variants(build, args):
         exes.append(bench_pgo(args))
         variants.append({"name": "pgo", "verilator": "-O3 --x-assign fast",
                          "cxx": "-fprofile-generate, a training run, then -fprofile-use"})
-    for v, figs in zip(variants, rounds(exes, args)):
-        v["figures"] = figs
+    with tempfile.TemporaryDirectory(prefix="polardot-bench-") as tmp:
+        for v, figs in zip(variants, rounds(exes, args, tmp)):
+            v["figures"] = figs
     return variants
 
 
-def rounds(exes, args):
+def rounds(exes, args, tmp):
     """Runs each executable once per round, args.reps rounds, so that load on
     the machine falls on every build alike; the figures of each, merged."""
     merged = [dict() for _ in exes]
+    out = os.path.join(tmp, "variant.json")
     for r in range(args.reps):
         log("variants, round %d of %d" % (r + 1, args.reps))
         for exe, into in zip(exes, merged):
-            for name, fig in parse_figures(run([exe, "--vectors", str(args.vectors),
-                                                "--reps", "1"])).items():
+            for name, fig in run_json([exe, "--vectors", str(args.vectors), "--reps", "1",
+                                       "--json", out], out, tooljson.bench_figures).items():
                 into.setdefault(name, []).append(fig)
     out = []
     for into in merged:
@@ -221,11 +246,11 @@ def bench_pgo(args):
     return exe
 
 
-def summary_rate(text):
-    m = re.search(r"results per second\s+(\S+)", text)
-    if not m or "PASS:" not in text:
-        sys.exit("bench: no passing summary in:\n" + text)
-    return float(m.group(1))
+def summary_rate(summary, cmd):
+    """The results per second of a passing --summary-json summary."""
+    if not summary["passed"]:
+        sys.exit("bench: %s did not pass (%d mismatches)" % (" ".join(cmd), summary["mismatches"]))
+    return summary["results_per_second"]
 
 
 def bench_user_tools(build, args):
@@ -233,12 +258,15 @@ def bench_user_tools(build, args):
     runs = [(exe, tag, design) for exe, tag in (("polardot-sim", "cpp"), ("polardot-sim-sc", "systemc"))
             for design in ("pipe", "seq")]
     rates = {"%s/%s" % (tag, design): [] for _, tag, design in runs}
-    for r in range(args.reps):
-        log("polardot-sim and polardot-sim-sc, round %d of %d" % (r + 1, args.reps))
-        for exe, tag, design in runs:
-            rates["%s/%s" % (tag, design)].append(summary_rate(run(
-                [os.path.join(build, exe), "--design", design, "--random", str(args.tool_vectors),
-                 "--seed", "1"])))
+    with tempfile.TemporaryDirectory(prefix="polardot-bench-") as tmp:
+        out = os.path.join(tmp, "summary.json")
+        for r in range(args.reps):
+            log("polardot-sim and polardot-sim-sc, round %d of %d" % (r + 1, args.reps))
+            for exe, tag, design in runs:
+                cmd = [os.path.join(build, exe), "--design", design, "--random",
+                       str(args.tool_vectors), "--seed", "1", "--summary-json", out]
+                rates["%s/%s" % (tag, design)].append(
+                    summary_rate(run_json(cmd, out, tooljson.sim_summary), cmd))
     return {k: {"median": statistics.median(v), "min": min(v), "max": max(v), "reps": len(v),
                 "results": args.tool_vectors} for k, v in rates.items()}
 
@@ -254,14 +282,20 @@ def bench_icarus(build, args, tmp):
         for a, b, cc, d in vectors:
             c.write("%d,%d,%d,%d\n" % (a, b, cc, d))
             h.write("%012x\n" % ((a << 36) | (b << 24) | (cc << 12) | d))
-    verilated = parse_figures(run([os.path.join(build, "polardot-bench"), "--input", csv,
-                                   "--reps", str(args.reps), "--only", "bare", "--only", "check"]))
+    out = os.path.join(tmp, "verilated.json")
+    verilated = run_json([os.path.join(build, "polardot-bench"), "--input", csv, "--reps",
+                          str(args.reps), "--only", "bare", "--only", "check", "--json", out], out,
+                         tooljson.bench_figures)
     result = {"vectors": n, "verilated": verilated, "icarus": {}}
+    manifest = blocks.load()
     for design, number in (("pipe", 1), ("seq", 0)):
         vvp = os.path.join(tmp, "tb_%s.vvp" % design)
-        run(["iverilog", "-g2005", "-o", vvp, "-Ptb_polardot.DESIGN=%d" % number,
-             '-Ptb_polardot.PROM_FILE="%s"' % os.path.join(RTL, "prom", "polardot_cos_a12_c12.hex")]
-            + [os.path.join(RTL, f + ".v") for f in ICARUS_RTL]
+        # Every RTL file of the manifest (tb_polardot.v instantiates the study
+        # blocks too); -s: the testbench is the only root.
+        run(["iverilog", "-g2005", "-s", "tb_polardot", "-o", vvp,
+             "-Ptb_polardot.DESIGN=%d" % number,
+             '-Ptb_polardot.PROM_FILE="%s"' % blocks.prom_table(manifest, "12:12")]
+            + blocks.all_sources(manifest)
             + [os.path.join(ROOT, "tb", "icarus", "tb_polardot.v")])
         results = os.path.join(tmp, "icarus_%s.txt" % design)
         rates = []
@@ -354,211 +388,157 @@ def verdict(v):
 
 
 def write_page(path, data):
-    m, t = data["machine"], data["tools"]
-    f = data["figures"]
-    L = []
-    add = L.append
-    add("# Performance")
-    add("")
-    add("Generated by `make bench` (scripts/bench.py) on %s; do not edit by hand. The figures "
-        "are kept in docs/performance.json; `scripts/bench.py --render-from "
-        "docs/performance.json` rewrites this page from them." % data["date"])
-    add("Every figure is results per second, the **median of %d rounds** (Icarus: %d runs) on "
-        "the same vectors. Each round runs every figure once, so a burst of load on the machine "
-        "falls on all of them alike, and all were measured in this one run: the ratios compare "
-        "like with like. Absolute rates move with the machine and its load; the ratios are what "
-        "to read. A figure's ± is its farthest round from the median; a target whose margin lies "
-        "inside the spread of its own runs is judged **within noise**, neither met nor missed."
-        % (data["reps"], data["icarus_reps"]))
-    add("")
-    add("## Machine and tools")
-    add("")
-    add("| | |")
-    add("|---|---|")
-    add("| CPU | %s |" % m["cpu"])
-    add("| cores | %s usable (%s logical; %s socket(s) x %s core(s) x %s thread(s) per core) |"
-        % (m["usable_cpus"], m["logical_cpus"], m.get("sockets", "?"), m.get("cores_per_socket", "?"),
-           m.get("threads_per_core", "?")))
+    write_atomic(path, render_page(data))
+
+
+def render_page(data):
+    """docs/performance.md from a run's data (scripts/templates/performance.md.j2)."""
+    return pages.render("performance.md.j2", **page_context(data))
+
+
+def fmt_pct(x):
+    return "%.0f%%" % (100 * x)
+
+
+def helpers():
+    """The formatters the templates call on figures."""
+    return {"rs": rs, "rate": rate, "ns": ns, "pct": fmt_pct, "verdict": verdict, "hms": hms}
+
+
+def machine_rows(m, t):
+    rows = [("CPU", m["cpu"]),
+            ("cores", "%s usable (%s logical; %s socket(s) x %s core(s) x %s thread(s) per core)"
+             % (m["usable_cpus"], m["logical_cpus"], m.get("sockets", "?"),
+                m.get("cores_per_socket", "?"), m.get("threads_per_core", "?")))]
     if "hypervisor" in m:
-        add("| virtualised | %s |" % m["hypervisor"])
-    add("| caches | L2 %s, L3 %s |" % (m.get("l2", "?"), m.get("l3", "?")))
-    add("| memory | %s |" % m.get("memory", "?"))
-    add("| OS | %s, Linux %s |" % (m["os"], m["kernel"]))
-    for k in ("verilator", "c++", "cmake", "iverilog", "systemc", "python"):
-        add("| %s | %s |" % (k, t[k]))
-    add("")
-    add("Vectors: %d random (seed 1) for the C++ loops, %d for the runs with a waveform, %d for "
-        "the Icarus comparison; ANGLE_W = COS_W = 12." % (data["vectors"], data["trace_vectors"],
-                                                          data["icarus"]["vectors"]))
-    add("")
+        rows.append(("virtualised", m["hypervisor"]))
+    rows += [("caches", "L2 %s, L3 %s" % (m.get("l2", "?"), m.get("l3", "?"))),
+             ("memory", m.get("memory", "?")),
+             ("OS", "%s, Linux %s" % (m["os"], m["kernel"]))]
+    rows += [(k, t[k]) for k in ("verilator", "c++", "cmake", "iverilog", "systemc", "python")]
+    return rows
 
+
+def as_fast(x, y):
+    """How fast the two-evaluation clock is against the four-evaluation one,
+    for the pipelined (x) and the Fig. 2 block (y), in words."""
+    if x >= 1 and y >= 1:
+        return "is %.2fx and %.2fx as fast" % (x, y)
+    if x < 1 and y < 1:
+        return "is slower: %.2fx and %.2fx as fast" % (x, y)
+    return "is %.2fx as fast for the pipelined block, %.2fx for the Fig. 2 block: %s" % (
+        x, y, "faster for the first, slower for the second" if x >= 1
+        else "slower for the first, faster for the second")
+
+
+def times_as_many(x):
+    return ("%.1f times as many" % x if x >= 1
+            else "fewer (%.1f times as many)" % x)
+
+
+def same_results(figures):
+    """The figures whose fingerprint is not their stream's: every untraced
+    loop runs the golden model's vectors (as golden), every traced one the
+    first --trace-vectors of them (as the other traced ones)."""
+    golden = figures["golden"]["fingerprint"]
+    traced = {f["fingerprint"] for n, f in figures.items() if n.split("/")[0] in ("vcd", "fst")}
+    odd = [n for n, f in sorted(figures.items())
+           if n.split("/")[0] not in ("vcd", "fst") and f["fingerprint"] != golden]
+    if len(traced) > 1:
+        odd += sorted(n for n in figures if n.split("/")[0] in ("vcd", "fst"))
+    return odd
+
+
+def clocks_per_result():
+    m = blocks.load()
+    return {b: m["blocks"][b]["clocks_per_result"] for b in (SEQ_BLOCK, PIPE_BLOCK)}
+
+
+def phrases(data):
+    """The page's sentences whose words depend on figures, computed."""
+    f = data["figures"]
     bare = f["bare/pipe"]["median"]
-    add("## Results per second")
-    add("")
-    add("| what | pipelined block | Fig. 2 block | pipe: ns per result | pipe: share of bare loop |")
-    add("|---|---|---|---|---|")
-    rows = [("golden model alone (`GoldenModel::dot`, table built once)", "golden", None),
-            ("bare evaluation loop: pins driven, nothing checked (the practical limit)", "bare/pipe", "bare/seq"),
-            ("sweep: every result against the golden model, error against the exact product "
-             "(polardot-verify's loop)", "sweep/pipe", "sweep/seq"),
-            ("full checking bench: scoreboard, error, cycle model compared every clock "
-             "(polardot-sim's loop)", "check/pipe", "check/seq"),
-            ("full checking bench, every clock traced to VCD", "vcd/pipe", "vcd/seq"),
-            ("full checking bench, every clock traced to FST", "fst/pipe", "fst/seq")]
-    for label, pipe, seq in rows:
-        p = f[pipe]["median"]
-        add("| %s | %s | %s | %s | %s |" % (label, rs(f[pipe]), rs(f[seq]) if seq else "",
-                                           ns(p), "%.0f%%" % (100 * p / bare) if pipe != "golden" else ""))
-    u = data["user_tools"]
-    add("| polardot-sim as a user runs it (%d random vectors, summary figure) | %s | %s | %s | %.0f%% |"
-        % (u["cpp/pipe"]["results"], rs(u["cpp/pipe"]), rs(u["cpp/seq"]),
-           ns(u["cpp/pipe"]["median"]), 100 * u["cpp/pipe"]["median"] / bare))
-    add("| SystemC build: polardot-sim-sc, sc_clock, driver and monitor threads | %s | %s | %s | %.0f%% |"
-        % (rs(u["systemc/pipe"]), rs(u["systemc/seq"]),
-           ns(u["systemc/pipe"]["median"]), 100 * u["systemc/pipe"]["median"] / bare))
-    ic = data["icarus"]
-    add("| Icarus Verilog (vvp) on tb/icarus/tb_polardot.v, same RTL, %d vectors | %s | %s | %s | %.2f%% |"
-        % (ic["vectors"], rs(ic["icarus"]["pipe"]), rs(ic["icarus"]["seq"]),
-           ns(ic["icarus"]["pipe"]["median"]), 100 * ic["icarus"]["pipe"]["median"] / bare))
-    add("")
-    add("The harness clocks a model with two `eval()` calls: the inputs settle with the clock "
-        "low, then the rising edge; with no trace open the falling edge is left for the next "
-        "settle to see (no logic of these blocks moves on it). The clock it had before, four "
-        "evaluations (a settle the edge repeated, and one after the falling edge), runs the bare "
-        "loop at %s (pipelined) and %s (Fig. 2): the two-evaluation clock is %.2fx and %.2fx "
-        "as fast." % (rate(f["bare4/pipe"]["median"]), rate(f["bare4/seq"]["median"]),
-                      bare / f["bare4/pipe"]["median"],
-                      f["bare/seq"]["median"] / f["bare4/seq"]["median"]))
-    add("")
-    add("The Fig. 2 block takes 3 clocks a result, the pipelined one 1, so per clock the Fig. 2 "
-        "model runs %.1f times as many clocks a second in the bare loop (%s against %s clocks/s)."
-        % (3 * f["bare/seq"]["median"] / bare, rate(3 * f["bare/seq"]["median"]), rate(bare)))
-    sizes = data["trace_sizes"]
-    if sizes:
-        add("Waveform sizes for %d vectors: %s." % (data["trace_vectors"], ", ".join(
-            "%s %.1f MB" % (k.replace("bench-", ""), v / 1e6) for k, v in sorted(sizes.items()))))
-    add("Every loop's results, folded into one fingerprint, equal the golden model's for the same "
-        "vectors (tb/test_verify.cpp checks it), so no loop measures work the compiler dropped.")
-    add("")
+    cpr = clocks_per_result()
+    per_clock = cpr[SEQ_BLOCK] * f["bare/seq"]["median"] / (cpr[PIPE_BLOCK] * bare)
+    ic = data["icarus"]["icarus"]
+    odd = same_results(f)
+    return {
+        "two_eval": as_fast(bare / f["bare4/pipe"]["median"],
+                            f["bare/seq"]["median"] / f["bare4/seq"]["median"]),
+        "per_clock": ("The Fig. 2 block takes %d clocks a result, the pipelined one %d, so per "
+                      "clock the Fig. 2 model runs %s clocks a second in the bare loop (%s "
+                      "against %s clocks/s)."
+                      % (cpr[SEQ_BLOCK], cpr[PIPE_BLOCK], times_as_many(per_clock),
+                         rate(cpr[SEQ_BLOCK] * f["bare/seq"]["median"]),
+                         rate(cpr[PIPE_BLOCK] * bare))),
+        "fingerprints": (
+            "Every loop's results, folded into one fingerprint, equal the golden model's for the "
+            "same vectors (tb/test_verify.cpp checks it), so no loop measures work the compiler "
+            "dropped." if not odd else
+            "The fingerprints of %s differ from their stream's: those loops did not give the "
+            "golden model's results, so their rates do not measure the same work."
+            % ", ".join(odd)),
+        "icarus_agree": (
+            "Its results were compared with polardot-sim's on every vector of the run: they agree."
+            if all(ic[d].get("agree") for d in ic) else
+            "Its results were compared with polardot-sim's on every vector of the run: they "
+            "differ (%s)." % ", ".join(d for d in sorted(ic) if not ic[d].get("agree"))),
+    }
 
-    add("### Threads: N model instances on N threads")
-    add("")
-    add("| loop | 1 thread | 2 threads | 2 against 1 (lowest to highest the runs allow) |")
-    add("|---|---|---|---|")
+
+def variant_rows(variants):
+    pb = project_figure(variants)["median"]
+    rows = []
+    for v in variants:
+        fg = v["figures"]
+        rows.append({"name": v["name"], "verilator": v["verilator"] or "(defaults)",
+                     "cxx": v["cxx"] or "-", "bare": fg["bare/pipe/%s" % v["name"]],
+                     "sweep": fg["sweep/pipe/%s" % v["name"]],
+                     "check": fg["check/pipe/%s" % v["name"]],
+                     "vs": fg["bare/pipe/%s" % v["name"]]["median"] / pb})
+    best = max(rows, key=lambda r: r["bare"]["median"])  # the first of equal medians
+    return rows, best
+
+
+def project_figure(variants):
+    return next(v for v in variants if v["name"] == "project")["figures"]["bare/pipe/project"]
+
+
+def thread_rows(f):
+    rows = []
     for loop in ("bare", "sweep"):
         f1, f2 = f["threads1/%s/pipe" % loop], f["threads2/%s/pipe" % loop]
-        lo, mid, hi = ratio(f2, f1)
-        add("| %s, pipelined block | %s | %s | %.2fx (%.2fx to %.2fx) |" % (loop, rs(f1), rs(f2),
-                                                                       mid, lo, hi))
-    add("")
-    add("Each thread owns its VerilatedContext and model and runs its own copy of the vectors; "
-        "the figure is all results over the wall time. The exhaustive sweep is this, with one "
-        "thread per core.")
-    add("")
+        rows.append({"loop": loop, "one": f1, "two": f2, "ratio": ratio(f2, f1)})
+    return rows
 
-    add("### Icarus against Verilator, on the same vectors")
-    add("")
-    vb, vc = ic["verilated"]["bare/pipe"]["median"], ic["verilated"]["check/pipe"]["median"]
-    vbs, vcs = ic["verilated"]["bare/seq"]["median"], ic["verilated"]["check/seq"]["median"]
-    ip, iq = ic["icarus"]["pipe"]["median"], ic["icarus"]["seq"]["median"]
-    add("| block | Icarus | Verilated, checking bench | ratio | Verilated, bare loop | ratio |")
-    add("|---|---|---|---|---|---|")
-    icv, ici = ic["verilated"], ic["icarus"]
-    add("| pipelined | %s | %s | %.0fx | %s | %.0fx |" % (rs(ici["pipe"]), rs(icv["check/pipe"]), vc / ip,
-                                                      rs(icv["bare/pipe"]), vb / ip))
-    add("| Fig. 2 | %s | %s | %.0fx | %s | %.0fx |" % (rs(ici["seq"]), rs(icv["check/seq"]), vcs / iq,
-                                                   rs(icv["bare/seq"]), vbs / iq))
-    add("")
-    add("The Icarus time is the whole `vvp` run: loading the vectors and the PROM tables, "
-        "simulating, and writing every result to a file; its testbench also checks the outputs for "
-        "X and Z and that a stalled output holds. Its results were compared with polardot-sim's on "
-        "every vector of the run: they agree.")
-    add("")
 
-    add("## Verilator and compiler options")
-    add("")
-    add("The pipelined block built each way, timed by the same loops in one run "
-        "(`polardot-bench-variant-<name>`, CMake target `bench-variants`; PGO in its own build "
-        "directory). Ratios are against the project's options.")
-    add("")
-    add("| build | Verilator | C++ (after CMake Release -O3) | bare | sweep | check | bare vs project |")
-    add("|---|---|---|---|---|---|---|")
-    proj = next(v for v in data["variants"] if v["name"] == "project")["figures"]
-    pb = proj["bare/pipe/project"]["median"]
-    best = None
-    for v in data["variants"]:
-        fg = v["figures"]
-        b = fg["bare/pipe/%s" % v["name"]]["median"]
-        s = fg["sweep/pipe/%s" % v["name"]]["median"]
-        c = fg["check/pipe/%s" % v["name"]]["median"]
-        add("| %s | %s | %s | %s | %s | %s | %.2fx |" % (
-            v["name"], v["verilator"] or "(defaults)", v["cxx"] or "-",
-            rs(fg["bare/pipe/%s" % v["name"]]), rs(fg["sweep/pipe/%s" % v["name"]]),
-            rs(fg["check/pipe/%s" % v["name"]]), b / pb))
-        if best is None or b > best[1]:
-            best = (v["name"], b)
-    add("")
-    add("Fastest median bare loop in this run: %s (%.2fx the project's options). %s" % (
-        best[0], best[1] / pb, options_note(data["variants"])))
-    add("")
-
-    add("## Targets")
-    add("")
-    tg = targets(data)
-    add("| target | measured | verdict |")
-    add("|---|---|---|")
-    for row in tg:
-        add("| %s | %s | %s |" % (row["target"], row["measured"], verdict(row["met"])))
-    add("")
-    for row in tg:
-        if row.get("why"):
-            add("- **%s**: %s" % (row["short"], row["why"]))
-    add("")
-
-    add("## Exhaustive verification: every input at 12/12")
-    add("")
-    add(EXHAUSTIVE_METHOD)
-    add("")
+def verify_record(data):
     rec = data.get("verify")
     if rec is None and os.path.exists(VERIFY_RECORD):
         with open(VERIFY_RECORD) as fv:
             rec = json.load(fv)
-    if rec:
-        rm = rec["machine"]
-        wall = rec["wall_seconds"]
-        add("Last full run (`make verify-exhaustive`, recorded in docs/verify-exhaustive.json):")
-        add("")
-        add("| | |")
-        add("|---|---|")
-        add("| date | %s |" % rec["date"])
-        add("| machine | %s, %s usable CPUs |" % (rm["cpu"], rm["usable_cpus"]))
-        add("| SUM3 test | %d (beta_n, beta_l) pairs, %d mismatches, %.1f s |"
-            % (rec["sum3_pairs"], rec["sum3_mismatches"], rec["sum3_seconds"]))
-        add("| inputs checked | %d of 2^36 = %d (%d units of 2^24) |"
-            % (rec["vectors"], 1 << 36, rec["units_done"]))
-        add("| mismatches | **%d** |" % rec["mismatches"])
-        add("| worst error against the exact dot product | %.4f LSB, at %s |"
-            % (rec["worst_lsb"], rec["worst_vector"]))
-        add("| fingerprint of all results | %s |" % rec["fingerprint"])
-        if wall:
-            add("| wall time | %s on %d threads (%.3g inputs/s) |"
-                % (hms(wall), rec["threads"], rec["vectors"] / wall))
-        add("| thread time | %s |" % hms(rec["thread_seconds"]))
-        add("| result | **%s** |" % ("PASS" if rec["passed"] else "FAIL"))
-        add("")
-    else:
-        add("No full run is on record yet: run `make verify-exhaustive`.")
-        add("")
-    add(EXHAUSTIVE_RECIPES)
-    add("")
-    add("## Reproduce")
-    add("")
-    add("```sh")
-    add("make bench                 # this page (this run: %s, builds included)" % hms(data["seconds"]))
-    add("make verify-exhaustive     # the full sweep; re-run to resume")
-    add("build/polardot-bench --help")
-    add("```")
-    write_atomic(path, "\n".join(L) + "\n")
+    return rec
+
+
+def page_context(data):
+    f = data["figures"]
+    rows, best = variant_rows(data["variants"])
+    ic = data["icarus"]
+    manifest = blocks.load()
+    ctx = dict(helpers())
+    ctx.update({
+        "d": data, "f": f, "bare": f["bare/pipe"]["median"], "u": data["user_tools"],
+        "ic": ic, "icv": ic["verilated"], "ici": ic["icarus"],
+        "machine_rows": machine_rows(data["machine"], data["tools"]),
+        "sizes": sorted(data["trace_sizes"].items()),
+        "threads": thread_rows(f),
+        "variant_rows": rows, "best": best, "options_note": options_note(data["variants"]),
+        "targets": targets(data), "phrases": phrases(data),
+        "verify": verify_record(data),
+        "pipe_file": "rtl/" + manifest["blocks"][PIPE_BLOCK]["files"][-1],
+        "all_inputs": 1 << 36,
+    })
+    return ctx
 
 
 def hms(s):
@@ -566,62 +546,48 @@ def hms(s):
     return "%d:%02d:%02d" % (s // 3600, s // 60 % 60, s % 60)
 
 
-EXHAUSTIVE_METHOD = """\
-`make verify-exhaustive` runs `build/polardot-verify`, which checks the Verilated pipelined
-block against the golden model on every distinct input at ANGLE_W = COS_W = 12:
+NUMBER_WORDS = ["no", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten"]
 
-- **The reduction.** In rtl/polardot_pipe.v the azimuths beta_n and beta_l (rg2_q, rg4_q) feed
-  nothing but SUM3 = beta_n - beta_l, so the result is a function of (alpha_n, alpha_l, SUM3):
-  2^36 distinct inputs instead of 2^48.
-- **The SUM3 test** rests the reduction on the hardware: all 2^24 (beta_n, beta_l) pairs go
-  through the block, and after each edge the SUM3 wire, read from the model, must equal
-  beta_n - beta_l mod 2^12, and each result the golden model's.
-- **The sweep**: 4096 units, one per alpha_n; each unit is every alpha_l and every SUM3
-  (2^24 vectors), with beta_l running through every code so the azimuth inputs keep moving.
-  Each result is compared bit for bit with the golden model and its error against the exact
-  dot product of the codes measured.
-- **Cores, shards, restarts.** Units go to one model per thread (`--threads`, default all
-  cores). `--shard K/N` takes the K-th of N contiguous slices of the units. Each shard appends
-  one record per finished unit to `<out>/shard-K-of-N.log` and syncs it to disk; a re-run of
-  the same command skips what is on record (a line cut short by a kill is dropped), so only
-  unfinished work is redone. `--merge` adds up every shard log in the directory into one summary
-  (and `summary.json`), checking that no unit is missing, none was run twice with different
-  results, and the SUM3 test passed. `--list-unfinished N` prints the shards still to run.
-- A progress line with the rate and the ETA goes to standard error (every second on a
-  terminal, every 30 s otherwise)."""
 
-EXHAUSTIVE_RECIPES = """\
-### Splitting the sweep across machines
+def count_words(n, noun):
+    """3, "golden evaluation" -> "three golden evaluations"."""
+    word = NUMBER_WORDS[n] if 0 <= n < len(NUMBER_WORDS) else str(n)
+    return "%s %s%s" % (word, noun, "" if n == 1 else "s")
 
-All shards write into one directory (a shared file system), one split per directory.
 
-Slurm job array, 64 shards, as `job.sh` (`sbatch job.sh`):
+def checking_cost(f):
+    """Why the checking bench runs at the share of the bare loop it does: the
+    cost of each layer of checking, in ns a result, and against the 75%
+    target what would be left for checking."""
+    bare, sweep, check = f["bare/pipe"]["median"], f["sweep/pipe"]["median"], f["check/pipe"]["median"]
+    lo, share, hi = ratio(f["check/pipe"], f["bare/pipe"])
 
-```sh
-#!/bin/sh
-#SBATCH --array=1-64 --cpus-per-task=8 --time=01:00:00
-build/polardot-verify --out /shared/polardot-verify --threads 8 \\
-  --shard ${SLURM_ARRAY_TASK_ID}/64
-```
-
-Resubmit only what did not finish, then merge:
-
-```sh
-sbatch --array=$(build/polardot-verify --out /shared/polardot-verify --list-unfinished 64) job.sh
-build/polardot-verify --out /shared/polardot-verify --merge
-```
-
-GNU parallel over hosts (each with the project built at the same path and the directory shared),
-one shard per job slot:
-
-```sh
-seq 1 64 | parallel -S 8/host1,8/host2 --joblog verify.joblog \\
-  'cd /path/to/polardot && build/polardot-verify --out /shared/polardot-verify --threads 1 --shard {}/64'
-# after an interruption: the same command with --resume-failed, or simply run it again
-build/polardot-verify --out /shared/polardot-verify --merge
-```
-
-On one machine, `make verify-exhaustive SHARD=2/4` runs one slice with all cores."""
+    def extra(fast, slow, more=""):
+        d = 1e9 / slow - 1e9 / fast
+        return "%.1f ns%s" % (d, more) if d > 0.05 else "nothing measurable"
+    why = ("per result the bare loop costs %s ns (two `eval()` calls of the Verilated model a clock). "
+           "Checking every result against the golden model through a ring, with the error against "
+           "the exact product, adds %s (the sweep runs at %.0f%% of bare); the full bench's stall "
+           "patterns, scoreboard queue, and the cycle model stepped with all 12 registers of the "
+           "block compared every clock add %s." % (ns(bare), extra(bare, sweep), 100 * sweep / bare,
+                                                  extra(sweep, check, " more")))
+    if judge(lo, share, hi, 0.75) == "met":
+        return why
+    g = f["golden"]["median"]
+    checking = 1e9 / check - 1e9 / bare   # ns a result that checking adds to the bare loop
+    budget = 1e9 / (0.75 * bare) - 1e9 / bare
+    lead = ("The model is so small that checking it costs more than running it"
+            if checking > 1e9 / bare else
+            "Checking the model costs less than running it, but more than the target leaves")
+    return why + (
+        " %s: the golden model alone takes %s ns a result, and the full bench evaluates the "
+        "arithmetic twice a clock (the scoreboard's expectation and the cycle model's step) "
+        "besides the queue, the error and the register comparison. 75%% would leave %.1f ns a "
+        "result for all of that, about %s. Meeting it needs the checker on a second core (the "
+        "simulation thread passing pins and registers through a queue), which this project does "
+        "not do; the sweep, the loop polardot-verify uses, keeps %.0f%%."
+        % (lead, ns(g), budget, count_words(round(budget / (1e9 / g)), "golden evaluation"),
+           100 * sweep / bare))
 
 
 def targets(data):
@@ -634,28 +600,7 @@ def targets(data):
            "measured": "%.0f%%, runs %.0f%% to %.0f%% (check %s, bare %s)"
                        % (100 * share, 100 * lo, 100 * hi, rs(f["check/pipe"]), rs(f["bare/pipe"])),
            "met": judge(lo, share, hi, 0.75)}
-    def extra(fast, slow):
-        d = 1e9 / slow - 1e9 / fast
-        return "%.1f ns" % d if d > 0.05 else "nothing measurable"
-    row["why"] = (
-        "per result the bare loop costs %s ns (two `eval()` calls of the Verilated model a clock). "
-        "Checking every result against the golden model through a ring, with the error against the "
-        "exact product, adds %s (the sweep runs at %.0f%% of bare); the full bench's stall "
-        "patterns, scoreboard queue, and the cycle model stepped with all 12 registers of the block compared "
-        "every clock add %s more." % (ns(bare), extra(bare, sweep), 100 * sweep / bare,
-                                      extra(sweep, check)))
-    if row["met"] != "met":
-        g = f["golden"]["median"]
-        budget = 1e9 / (0.75 * bare) - 1e9 / bare
-        row["why"] += (
-            " The model is so small that checking it costs more than running it: the golden model "
-            "alone takes %s ns a result, and the full bench evaluates the arithmetic twice a clock "
-            "(the scoreboard's expectation and the cycle model's step) besides the queue, the "
-            "error and the register comparison. 75%% would leave %.1f ns a result for all of "
-            "that, about two golden evaluations. Meeting it needs the checker on a second core "
-            "(the simulation thread passing pins and registers through a queue), which this "
-            "project does not do; the sweep, the loop polardot-verify uses, keeps %.0f%%."
-            % (ns(g), budget, 100 * sweep / bare))
+    row["why"] = checking_cost(f)
     out.append(row)
     ic = data["icarus"]
     lo, r, hi = ratio(ic["verilated"]["check/pipe"], ic["icarus"]["pipe"])
@@ -688,11 +633,11 @@ def targets(data):
         if v != "met":
             why = ("%s usable CPUs, %s thread(s) per core%s. The threads share nothing but the "
                    "read-only golden tables and each runs the same loop as one thread alone, so "
-                   "the shortfall is the machine: other load, the shared L3 and memory, the "
-                   "hypervisor's scheduling; repeated runs here scatter by %.0f%% (one thread) "
-                   "and %.0f%% (two)."
+                   "the shortfall is the machine: other load, the shared L3 and memory%s; "
+                   "repeated runs here scatter by %.0f%% (one thread) and %.0f%% (two)."
                    % (m["usable_cpus"], m.get("threads_per_core", "?"),
                       ", under %s" % m["hypervisor"] if "hypervisor" in m else "",
+                      ", the hypervisor's scheduling" if "hypervisor" in m else "",
                       100 * spread(f["threads1/%s/pipe" % loop]),
                       100 * spread(f["threads2/%s/pipe" % loop])))
         if v == "within noise":
@@ -707,51 +652,39 @@ def targets(data):
 
 
 def readme_summary(data):
-    """The README's summary of the page (its generated block bench-summary):
-    the headline figures with their spread and the verdicts of targets()."""
+    """The README's summary of the page (its generated block bench-summary,
+    scripts/templates/bench-summary.md.j2): the headline figures with their
+    spread and the verdicts of targets()."""
     f, ic = data["figures"], data["icarus"]
-    tg = {row["short"]: row for row in targets(data)}
-    bare = f["bare/pipe"]
-    lo, share, hi = ratio(f["check/pipe"], bare)
-    slo, sshare, shi = ratio(f["sweep/pipe"], bare)
-    m = data["machine"]
-    L = ["From the run of %s (%s, %s usable cores%s), the median of %d rounds, ± the farthest "
-         "round from it:" % (data["date"], m["cpu"], m["usable_cpus"],
-                             ", under %s" % m["hypervisor"] if "hypervisor" in m else "",
-                             data["reps"]), "",
-         "| | results per second | |", "|---|---|---|"]
-    L.append("| golden model | %s | %s ns a result; >= 10^8/s: %s |"
-             % (rs(f["golden"]), ns(f["golden"]["median"]), verdict(tg["Golden model"]["met"])))
-    L.append("| pipelined block, bare loop | %s | the practical limit |" % rs(bare))
-    L.append("| pipelined block, full checking bench | %s | %.0f%% of bare (runs %.0f%% to %.0f%%): "
-             ">= 75%%: %s |" % (rs(f["check/pipe"]), 100 * share, 100 * lo, 100 * hi,
-                               verdict(tg["Checking bench at 75% of the bare loop"]["met"])))
-    L.append("| pipelined block, polardot-verify's sweep | %s | %.0f%% of bare (runs %.0f%% to "
-             "%.0f%%) |" % (rs(f["sweep/pipe"]), 100 * sshare, 100 * slo, 100 * shi))
-    vc = ic["verilated"]["check/pipe"]["median"] / ic["icarus"]["pipe"]["median"]
-    vb = ic["verilated"]["bare/pipe"]["median"] / ic["icarus"]["pipe"]["median"]
-    L.append("| Icarus, same RTL and vectors | %s | Verilator %.0fx (checking) to %.0fx (bare); "
-             ">= 100x: %s |" % (rs(ic["icarus"]["pipe"]), vc, vb,
-                               verdict(tg["Verilator against Icarus"]["met"])))
-    cells = []
-    for loop in ("bare", "sweep"):
-        lo2, mid2, hi2 = ratio(f["threads2/%s/pipe" % loop], f["threads1/%s/pipe" % loop])
-        cells.append("%.2fx %s (runs %.2fx to %.2fx): %s"
-                     % (mid2, loop, lo2, hi2, verdict(tg["Two threads, %s loop" % loop]["met"])))
-    L.append("| two threads against one, >= 1.8x | %s | |" % "; ".join(cells))
-    L.append("")
-    projf = next(v for v in data["variants"] if v["name"] == "project")["figures"]["bare/pipe/project"]
-    ahead = [v["name"] for v in data["variants"] if v["name"] != "project"
+    tg = {row["short"]: row["met"] for row in targets(data)}
+    ctx = dict(helpers())
+    ctx.update({
+        "d": data, "f": f, "m": data["machine"], "verdicts": tg,
+        "check_share": ratio(f["check/pipe"], f["bare/pipe"]),
+        "sweep_share": ratio(f["sweep/pipe"], f["bare/pipe"]),
+        "icarus_check": ic["verilated"]["check/pipe"]["median"] / ic["icarus"]["pipe"]["median"],
+        "icarus_bare": ic["verilated"]["bare/pipe"]["median"] / ic["icarus"]["pipe"]["median"],
+        "icarus_pipe": ic["icarus"]["pipe"],
+        "threads": thread_rows(f),
+        "options": options_summary(data["variants"]),
+    })
+    return pages.render("bench-summary.md.j2", **ctx)
+
+
+def options_summary(variants):
+    """The README's sentence on the option variants: the fastest median, and
+    which are ahead of the project's build in every round."""
+    projf = project_figure(variants)
+    ahead = [v["name"] for v in variants if v["name"] != "project"
              and v["figures"]["bare/pipe/%s" % v["name"]]["min"] > projf["max"]]
-    best = max((v for v in data["variants"] if v["name"] != "project"),
+    best = max((v for v in variants if v["name"] != "project"),
                key=lambda v: v["figures"]["bare/pipe/%s" % v["name"]]["median"])
     bm = best["figures"]["bare/pipe/%s" % best["name"]]["median"]
-    L.append("Other Verilator and compiler options: the fastest median is %s, %+.0f%% on the "
-             "project's `-O3 --x-assign fast`, whose own rounds spread by %.0f%%; %s."
-             % (best["name"], 100 * (bm / projf["median"] - 1), 100 * spread(projf),
-                "ahead in every round: " + ", ".join(ahead) if ahead
-                else "no option is ahead in every round, so the lead is within noise"))
-    return "\n".join(L) + "\n"
+    return ("Other Verilator and compiler options: the fastest median is %s, %+.0f%% on the "
+            "project's `-O3 --x-assign fast`, whose own rounds spread by %.0f%%; %s."
+            % (best["name"], 100 * (bm / projf["median"] - 1), 100 * spread(projf),
+               "ahead in every round: " + ", ".join(ahead) if ahead
+               else "no option is ahead in every round, so the lead is within noise"))
 
 
 def spread(fig):

@@ -12,14 +12,25 @@ Inputs, all produced by the same run (make report):
 and a bar chart (gnuplot, PNG).
 
   scripts/report.py --build BUILD --cost DIR --out docs/hardware.md --png docs/hardware.png
-                    [--quick]
+                    [--json docs/hardware.json] [--quick]
+
+  scripts/report.py --render-from docs/hardware.json --out docs/hardware.md
 
 --quick is the reduced run of the tests: fewer random vectors, no 2^32
 Cartesian sweep, whatever cost.sh rows DIR holds.  The document says so.
+
+The run's data (--json, docs/hardware.json for make report) renders the page
+again without running anything (--render-from; the chart is not redrawn).
+The formulas and their accuracy come from polardot-accuracy's JSON
+(--list-formulas --json, --json; scripts/tooljson.py), the RTL files from
+rtl/blocks.json (scripts/blocks.py), and the page is
+scripts/templates/hardware.md.j2: every comparison in its words (more /
+fewer, wins / ties / loses, N times) is computed here from the figures.
 """
 import argparse
 import csv
 import datetime
+import json
 import os
 import re
 import subprocess
@@ -27,30 +38,27 @@ import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import blocks  # noqa: E402  (scripts/blocks.py: rtl/blocks.json)
+import pages  # noqa: E402  (scripts/pages.py: the templates)
+import tooljson  # noqa: E402  (scripts/tooljson.py: the tools' JSON)
 from docs import write_atomic  # noqa: E402  (scripts/docs.py: temporary, fsync, rename)
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 RTL = os.path.join(ROOT, "rtl")
 
-# formula name -> (equation, the formula, lookups, paper's operation count)
-FORMULAS = {
-    "cart": ("(1)", "Nx Lx + Ny Ly + Nz Lz", 0,
-             {"mult": 3, "shift": 0, "incr": 0, "add": 2, "cos": 0}),
-    "kim": ("(2)", "cos aN cos aL cos(bL - bN) + sin aN sin aL", 5,
-            {"mult": 3, "shift": 0, "incr": 0, "add": 2, "cos": 5}),
-    "ikedo": ("(3)", "cos(aL - aN) + cos aN cos aL [cos(bL - bN) - 1] (corrected)", 4,
-              {"mult": 2, "shift": 0, "incr": 1, "add": 3, "cos": 4}),
-    "pts": ("(5)", "1/2 (G1 + G2) C + 1/2 (G1 - G2)", 3,
-            {"mult": 1, "shift": 2, "incr": 0, "add": 6, "cos": 3}),
-    "paper": ("(7)", "1/2 (G1 + G2) (C + 1) - G2", 3,
-              {"mult": 1, "shift": 1, "incr": 1, "add": 5, "cos": 3}),
-}
-ORDER = ["cart", "kim", "ikedo", "pts", "paper"]
+# The blocks whose cells are counted for each formula's operations: its
+# pipelined block (rtl/blocks.json), "cart" for the Cartesian one.
+def operations_block(m, formula):
+    return formula + "_pipe" if formula + "_pipe" in m["blocks"] else formula
 
-COMMON = ["polardot_check.v", "polardot_rom.v", "polardot_cos.v", "polardot_pipereg.v", "polardot_mul.v",
-          "polardot_combine.v", "polardot_lookups.v", "polardot_outstage.v",
-          "polardot_combine_kim.v", "polardot_combine_ikedo.v", "polardot_combine_pts.v",
-          "polardot_combine_cart.v"]
+
+# Clocks from an input to its result (latency = 4 + STAGES, the fast block's
+# STAGES = 2), for the fast block's table.
+LATENCY = {"paper_pipe": 4, "paper_fast": 6}
+# The paper's catalogue parts: a 12-bit multiplier (K1802BP4) and a 12-bit
+# adder of three 4-bit adders (K155IM3), in integrated elements.
+PAPER_MULTIPLIER_ELEMENTS, PAPER_ADDER_ELEMENTS = 11998, 540
+FMAX_TARGET_MHZ = 100
 
 
 # cost.sh's TSV columns shown in the Cost table, with their headers.
@@ -70,26 +78,37 @@ def run(cmd, **kw):
     return subprocess.run(cmd, check=True, capture_output=True, text=True, **kw).stdout
 
 
-def accuracy(build, quick):
-    """Worst and RMS error of each formula: exhaustive 8/8, random 12/12."""
+def tool_json(cmd, parse):
+    """Runs a polardot tool with --json into a temporary; what `parse`
+    (scripts/tooljson.py) reads from it."""
+    with tempfile.TemporaryDirectory(prefix="polardot-report-") as d:
+        path = os.path.join(d, "out.json")
+        run(cmd + ["--json", path])
+        with open(path) as fh:
+            return parse(fh.read(), " ".join(os.path.basename(c) for c in cmd[:1] + cmd[1:3]))
+
+
+def formulas(build):
+    """The formulas of the cost study, from golden/include/polardot/formulas.hpp
+    through polardot-accuracy --list-formulas --json."""
+    return tool_json([os.path.join(build, "polardot-accuracy"), "--list-formulas"], tooljson.formulas)
+
+
+def accuracy(build, quick, names):
+    """Worst and RMS error of each formula: exhaustive 8/8, random 12/12; a
+    list of {formula, mode, vectors, worst, rms, at}."""
     exe = os.path.join(build, "polardot-accuracy")
     n_random = 1000000 if quick else 10000000
-    rows = {}
-    pat = re.compile(r"^(\w+)\s+(exhaustive|random)\s+ANGLE_W=(\d+)\s+COS_W=(\d+)\s+vectors (\d+)\s+"
-                     r"worst ([\d.]+) LSB at ([\d,]+)\s+rms ([\d.]+) LSB")
-    for f in ORDER:
-        args = [exe, "--formula", f]
-        exh = not (quick and f == "cart")
-        out = ""
-        if exh:
-            out += run(args + ["--angle-w", "8", "--cos-w", "8", "--exhaustive"])
-        out += run(args + ["--angle-w", "12", "--cos-w", "12", "--random", str(n_random),
-                           "--seed", "1"])
-        for line in out.splitlines():
-            m = pat.match(line)
-            if m:
-                rows[(f, m.group(2))] = {"vectors": int(m.group(5)), "worst": float(m.group(6)),
-                                         "at": m.group(7), "rms": float(m.group(8))}
+    rows = []
+    for f in names:
+        runs = []
+        if not (quick and f == "cart"):
+            runs.append(["--angle-w", "8", "--cos-w", "8", "--exhaustive"])
+        runs.append(["--angle-w", "12", "--cos-w", "12", "--random", str(n_random), "--seed", "1"])
+        for r in runs:
+            for (formula, mode), res in tool_json([exe, "--formula", f] + r,
+                                                  tooljson.accuracy_sweeps).items():
+                rows.append(dict(res, formula=formula, mode=mode))
     return rows, n_random
 
 
@@ -106,27 +125,33 @@ def yosys_cells(files, top, params, extra=""):
     return cells
 
 
-def rtl_operations():
+def rtl_operations(formula_list):
     """Operations read off each formula's pipelined block by Yosys, with the
     cosine units' own (quadrant fold) counted apart."""
-    prom = os.path.join(RTL, "prom", "polardot_cos_a12_c12.hex")
-    files = [os.path.join(RTL, f) for f in COMMON]
+    m = blocks.load()
+    prom = blocks.prom_table(m, "12:12")
     ops = {}
-    cos_unit = yosys_cells(files, "polardot_cos", {"PROM_FILE": f'"{prom}"'})
-    for f in ORDER:
-        top = "polardot_" + f
-        params = {"COS_W": 12} if f == "cart" else {"ONE_PROM": 0, "PROM_FILE": f'"{prom}"'}
-        cells = yosys_cells(files + [os.path.join(RTL, top + ".v")], top, params)
-        k = FORMULAS[f][2]
+    cos_unit = yosys_cells([os.path.join(RTL, f) for f in blocks.fileset(m, "core")],
+                           "polardot_cos", {"PROM_FILE": f'"{prom}"'})
+    for fm in formula_list:
+        f = fm["name"]
+        name = operations_block(m, f)
+        blk = m["blocks"][name]
+        params = dict(blocks.params(m, name))
+        if blk.get("angles", True):
+            params["PROM_FILE"] = f'"{prom}"'
+        cells = yosys_cells(blocks.sources(m, name), blk["top"], params)
+        k = fm["lookups"]
+
         def count(names, c=cells):
             return sum(c.get(n, 0) for n in names)
         addsub = ["$add", "$sub", "$neg"]  # as Yosys keeps them: constant offsets may fold
+        shifts = ["$shl", "$shr", "$sshl", "$sshr", "$shift", "$shiftx"]
         ops[f] = {
             "mult": count(["$mul"]),
             "add": count(addsub) - k * count(addsub, cos_unit),
             "fold": k * count(addsub, cos_unit),
-            "shift": count(["$shl", "$shr", "$sshl", "$sshr", "$shift", "$shiftx"])
-                     - k * count(["$shl", "$shr", "$sshl", "$sshr", "$shift", "$shiftx"], cos_unit),
+            "shift": count(shifts) - k * count(shifts, cos_unit),
             "mem": count(["$memrd", "$memrd_v2"]),
         }
     return ops
@@ -219,13 +244,31 @@ def md_table(header, rows):
     return "\n".join(out)
 
 
-def write_report(args):
-    acc, n_random = accuracy(args.build, args.quick)
-    ops = rtl_operations()
-    mva = multiplier_vs_adder()
+# ------------------------------------------------------------ the run
+def collect(args):
+    """Runs the tools; the report's data (what --json keeps)."""
+    fl = formulas(args.build)
+    acc, n_random = accuracy(args.build, args.quick, [f["name"] for f in fl])
     cost, versions = read_cost(args.cost)
-    # gnuplot writes a temporary beside the chart, renamed over it when complete.
-    png = os.path.realpath(os.path.abspath(args.png))
+    grid = fast_sweep(args.sweep) if args.sweep else None
+    spread = seed_spread(args.cost, "paper_fast", args.seeds)
+    return {
+        "date": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
+        "quick": bool(args.quick), "versions": versions or run(["yosys", "-V"]).strip(),
+        "formulas": fl, "accuracy": acc, "n_random": n_random,
+        "operations": rtl_operations(fl), "mult_vs_add": multiplier_vs_adder(),
+        "cost": cost, "png": os.path.basename(args.png),
+        "sweep": None if grid is None else
+        {"%d,%d" % k: r["fmax_hx8k_mhz"] for k, r in sorted(grid.items())},
+        "seed_spread": None if not spread else
+        {"seeds": len(spread), "min": min(spread), "mean": sum(spread) / len(spread),
+         "max": max(spread), "at_target": sum(1 for f in spread if f >= FMAX_TARGET_MHZ)},
+    }
+
+
+def draw_chart(cost, png):
+    """gnuplot writes a temporary beside the chart, renamed over it when complete."""
+    png = os.path.realpath(os.path.abspath(png))
     fd, tmp_png = tempfile.mkstemp(dir=os.path.dirname(png), prefix="." + os.path.basename(png) + ".tmp")
     os.close(fd)
     try:
@@ -235,246 +278,347 @@ def write_report(args):
     finally:
         if os.path.exists(tmp_png):
             os.unlink(tmp_png)
-    by = {r["config"]: r for r in cost}
 
-    L = []
-    L.append("# Hardware cost: formulas (1), (2), (3), (5) and (7) side by side\n")
-    L.append("Generated by `make report` (scripts/report.py) from one run of the tools named "
-             "below; do not edit by hand.  "
-             + ("**Reduced run (`--quick`): fewer random vectors, no place and route unless "
-                "listed, no exhaustive Cartesian sweep.**" if args.quick else
-                "Full run: every block synthesized, placed and routed."))
-    L.append("")
-    L.append(f"Run: {datetime.datetime.utcnow().strftime('%Y-%m-%d %H:%M UTC')}.  Tools:\n")
-    L.append("```\n" + (versions or run(["yosys", "-V"]).strip()) + "\n```\n")
 
-    L.append("## The blocks\n")
-    L.append("Every block has the valid/ready handshakes, asynchronous reset and result format "
-             "of the Fig. 2 block (dot_o, COS_W + 2 bits, x 2^-COS_W), the PROM1 table of "
-             "[formats.md](formats.md) (its PROM1 section), exact integer arithmetic and one "
-             "final rounding (round half up). "
-             "The polar blocks share one shell (rtl/polardot_lookups.v: input register, "
-             "cosine reads, cosine registers; rtl/polardot_outstage.v: output register); "
-             "only the angles looked up and the arithmetic differ.  `_pipe` has one PROM1 copy "
-             "per lookup and takes a vector every clock; `_seq` reads one PROM1 once per "
-             "lookup (clocks per result = lookups), the paper's trade-off applied to every "
-             "formula.  `fig2` and `pipe` are the project's Fig. 2 block and pipelined block "
-             "(rtl/polardot_fig2.v, rtl/polardot_pipe.v); `paper_fast` is (7) with a "
-             "register before MUL1 and one after its partial products (rtl/polardot_paper_fast.v).  "
-             "Each is tested bit for bit against its model in `make test` "
-             "(tb/test_formulas.cpp, tb/test_rtl.cpp).  How they are built and tested: "
-             "[study-blocks.md](study-blocks.md).\n")
-    L.append(md_table(["formula", "form", "lookups", "multipliers (paper)"],
-                      [[FORMULAS[f][0] + " " + f, FORMULAS[f][1], FORMULAS[f][2],
-                        FORMULAS[f][3]["mult"]] for f in ORDER]))
-    L.append("")
+def write_report(args):
+    data = collect(args)
+    draw_chart(data["cost"], args.png)
+    if getattr(args, "json", None):
+        write_atomic(args.json, json.dumps(data, indent=2, sort_keys=True) + "\n")
+    write_atomic(args.out, render_report(data))
+    return data
 
-    L.append("## Accuracy\n")
-    L.append("Error of each bit-exact model against the exact dot product of the quantized "
-             "angles (double precision), in LSB = 2^-COS_W.  The same PROM1 table for every "
-             "polar formula; the Cartesian block gets each component as round(2^COS_W v), "
-             "saturated like PROM1's words.  Exhaustive at 8/8 is every distinct input "
-             "(2^24 for the polar forms, whose azimuths enter by their difference; 2^32 for "
-             "the Cartesian one); random is "
-             f"10^{len(str(n_random)) - 1} uniform vectors at 12/12, seed 1 (`build/polardot-accuracy "
-             "--formula F --exhaustive --angle-w 8 --cos-w 8`, `--random N`).\n")
+
+# ------------------------------------------------------------ the page
+NUMBER_WORDS = ["no", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten"]
+
+
+def count_words(n, noun, plural=None):
+    """3, "addition" -> "three additions"."""
+    word = NUMBER_WORDS[n] if 0 <= n < len(NUMBER_WORDS) else str(n)
+    return "%s %s" % (word, noun if n == 1 else (plural or noun + "s"))
+
+
+def fraction_words(x):
+    """0.31 -> "a third"; a share not near 1/2 .. 1/5 as a per cent."""
+    for n, word in ((2, "half"), (3, "third"), (4, "quarter"), (5, "fifth")):
+        if abs(x * n - 1) < 0.1:
+            return "a " + word
+    return "%.0f%%" % (100 * x)
+
+
+def accuracy_by(data):
+    """(formula, mode) -> {vectors, worst, rms, at}."""
+    return {(r["formula"], r["mode"]): r for r in data["accuracy"]}
+
+
+def cost_value(by, cfg, col):
+    r = by.get(cfg)
+    return num(r[col]) if r else None
+
+
+def formula_rows(data):
+    return [[f["equation"] + " " + f["name"], f["text"], f["lookups"],
+             f["paper_operations"]["mult"]] for f in data["formulas"]]
+
+
+def accuracy_rows(data):
+    acc = accuracy_by(data)
     rows = []
-    for f in ORDER:
-        e, r = acc.get((f, "exhaustive")), acc.get((f, "random"))
-        rows.append([FORMULAS[f][0] + " " + f,
+    for f in data["formulas"]:
+        e, r = acc.get((f["name"], "exhaustive")), acc.get((f["name"], "random"))
+        rows.append([f["equation"] + " " + f["name"],
                      f"{e['worst']:.4f}" if e else "not run (--quick)",
                      f"{e['rms']:.4f}" if e else "-",
                      f"{e['vectors']}" if e else "-",
                      f"{r['worst']:.4f}", f"{r['rms']:.4f}", r["at"]])
-    L.append(md_table(["formula", "8/8 worst", "8/8 rms", "8/8 vectors", "12/12 worst",
-                       "12/12 rms", "12/12 worst at (aN,bN,aL,bL)"], rows))
-    L.append("")
+    return rows
 
-    L.append("## Operations: the paper's count and the RTL's\n")
-    L.append("The paper states the count of (7) (one multiplication, one wired shift, one "
-             "increment, five additions, three cosines) and the multiplications and "
-             "trigonometric functions of (2) and (3); the other entries of the left half are "
-             "counted from the formulas as printed (for (3) its corrected form).  Beside it, what Yosys finds in each formula's pipelined block after `proc; "
-             "flatten; opt -full; wreduce` ($mul; $add, $sub and $neg outside the cosine "
-             "units; the cosine units' own quadrant fold apart).  The RTL adds the final "
-             "rounding (one adder) to every formula and has no shifter: every shift, the "
-             "1/2 included, is wiring.  PROM1 copies are $mem cells.\n")
+
+def operation_rows(data):
     rows = []
-    for f in ORDER:
-        p, o = FORMULAS[f][3], ops[f]
-        rows.append([FORMULAS[f][0] + " " + f, p["mult"], p["shift"], p["incr"], p["add"], p["cos"],
-                     o["mult"], o["add"], o["fold"], o["shift"], o["mem"]])
-    L.append(md_table(["formula", "paper: mult", "shift", "incr", "add", "cos",
-                       "RTL: $mul", "add/sub", "in cosine folds", "shifters", "PROM copies"], rows))
-    L.append("")
+    for f in data["formulas"]:
+        p, o = f["paper_operations"], data["operations"][f["name"]]
+        rows.append([f["equation"] + " " + f["name"], p["mult"], p["shift"], p["incr"], p["add"],
+                     p["cos"], o["mult"], o["add"], o["fold"], o["shift"], o["mem"]])
+    return rows
 
-    L.append("## Cost\n")
-    L.append("At ANGLE_W = COS_W = 12 (synth/cost.sh).  *generic*: Yosys `synth` on the block "
-             "alone, gates after `abc`, PROM1 kept as memory (its bits apart).  *HX8K*: "
-             "`synth_ice40`; *UP5K*: `synth_ice40 -dsp` (multipliers may go to SB_MAC16).  "
-             "The blocks have more ports than the packages have pins, so each is placed "
-             "inside synth/cost_harness.v (a serial shift register in, an XOR-reduce of "
-             "every output out); the cell counts are the block's alone, Fmax is the placed "
-             "and routed design's (nextpnr-ice40 --hx8k --package ct256 / --up5k --package "
-             "sg48, --freq 100 --seed 1 --timing-allow-fail).  Results per second = Fmax / "
-             "clocks per result.  The harness itself (5 LUT4, 51 or 81 FF) is not in the "
-             "counts.\n")
-    L.append("**UP5K Fmax is an upper bound.** nextpnr-ice40 0.4 times every SB_MAC16 port "
-             "as a register port, so paths into and out of a combinational multiplier drop out "
-             "of the clock's figure; the polar blocks' UP5K figure (about 42 MHz) is a real "
-             "path without a DSP (angle sum, quadrant fold, block RAM address), and the "
-             "Cartesian block's is its harness.  The HX8K has no DSP blocks: its figures are "
-             "complete.  On the UP5K, Yosys 0.23's ice40_dsp pass once packed a partial-product "
-             "register into SB_MAC16 and left sign copies undriven; rtl/polardot_mul.v "
-             "registers each partial product at its own width so that cannot happen, and "
-             "synth/cost.sh runs `check -assert` after DSP mapping (column `notes`).\n")
-    L.append("The `fig2` and `pipe` rows are the blocks that `make synth` (synth/synth.sh) "
-             "reports too, from the same RTL, but not the same figures: synth.sh runs one "
-             "`synth_ice40` on the block alone as the top, cost.sh runs it on the harness with "
-             "the block's hierarchy kept, in three steps with `check -assert` between them and "
-             "the harness's parameters applied by `chparam`, and the same logic comes out a "
-             "few LUT4 and SB_CARRY apart.  Each figure is the one its own flow gives; the README and "
-             "[pipeline.md](pipeline.md) quote synth.sh's.\n")
-    rows = [[r[k] for k, _ in COST_COLUMNS] for r in cost]
-    L.append(md_table([h for _, h in COST_COLUMNS], rows))
-    L.append("")
-    L.append(f"![cost chart]({os.path.basename(args.png)})\n")
 
-    L.append("## The fast block: (7) at 100 MHz on the HX8K\n")
-    L.append("rtl/polardot_paper_fast.v is (7) with three PROM1 copies and register stages in "
-             "the arithmetic (rtl/polardot_combine.v, STAGES; MUL1 cut in MUL_CHUNKS slices of "
-             "SUM5 whose partial products are registered, rtl/polardot_mul.v).  The search "
-             "(`synth/cost.sh --sweep`, HX8K Fmax in MHz, seed 1; latency = 4 + STAGES):\n")
-    grid = fast_sweep(args.sweep) if args.sweep else None
-    if grid:
-        rows = []
-        for st in range(0, 4):
-            row = [f"STAGES={st}"]
-            for ch in range(1, 5):
-                r = grid.get((st, ch))
-                row.append(r["fmax_hx8k_mhz"] if r else "")
-            rows.append(row)
-        L.append(md_table(["", "1 slice", "2 slices", "3 slices", "4 slices"], rows))
-        L.append("\nSTAGES=0 has no slices (the plain multiplier); one slice pipelines the "
-                 "whole product.\n")
-    else:
-        L.append("(sweep not run in this report)\n")
-    spread = seed_spread(args.cost, "paper_fast", args.seeds)
-    if spread:
-        ok = sum(1 for f in spread if f >= 100)
-        L.append(f"The chosen point, over nextpnr seeds 1..{len(spread)}: min "
-                 f"{min(spread):.1f}, mean {sum(spread) / len(spread):.1f}, max "
-                 f"{max(spread):.1f} MHz; {ok} of {len(spread)} seeds at 100 MHz or more.\n")
+def paper_count(data):
+    """(7)'s operations as the paper states them, in words."""
+    p = next(f for f in data["formulas"] if f["name"] == "paper")["paper_operations"]
+    return ", ".join([count_words(p["mult"], "multiplication"), count_words(p["shift"], "wired shift"),
+                      count_words(p["incr"], "increment"), count_words(p["add"], "addition"),
+                      count_words(p["cos"], "cosine")])
+
+
+def shifter_words(data):
+    n = sum(o["shift"] for o in data["operations"].values())
+    if n == 0:
+        return "has no shifter: every shift, the 1/2 included, is wiring"
+    return "has %s besides the wired ones" % count_words(n, "shifter")
+
+
+def up5k_polar_fmax(data, m):
+    """The range of the polar blocks' UP5K Fmax, in words."""
+    polar = {n for n, b in m["blocks"].items() if b.get("angles", True)}
+    f = [num(r["fmax_up5k_mhz"]) for r in data["cost"] if r["config"] in polar]
+    f = [x for x in f if x is not None]
+    if not f:
+        return "not placed in this run"
+    lo, hi = round(min(f)), round(max(f))
+    return "about %d MHz" % lo if lo == hi else "%d to %d MHz" % (lo, hi)
+
+
+def sweep_rows(data):
+    if not data["sweep"]:
+        return None
+    rows = []
+    for st in range(0, 4):
+        rows.append([f"STAGES={st}"] + [data["sweep"].get("%d,%d" % (st, ch), "") for ch in range(1, 5)])
+    return rows
+
+
+def fast_rows(by):
     pf, pp = by.get("paper_fast"), by.get("paper_pipe")
-    if pf and pp:
-        L.append(md_table(["", "latency", "HX8K LUT4", "FF", "SB_RAM40_4K", "Fmax HX8K MHz"],
-                          [["paper_pipe (unpipelined)", 4, pp["hx8k_lut4"], pp["hx8k_ff"],
-                            pp["hx8k_ram40"], pp["fmax_hx8k_mhz"]],
-                           ["paper_fast", 6, pf["hx8k_lut4"], pf["hx8k_ff"], pf["hx8k_ram40"],
-                            pf["fmax_hx8k_mhz"]]]))
-        L.append("")
-
-    m, a = mva["m12"], mva["a12"]
-    L.append("## The paper's 11998 against 540\n")
-    L.append("The paper argues from catalogue parts: a 12-bit multiplier (K1802BP4) of 11998 "
-             "integrated elements against a 12-bit adder of three 4-bit adders (K155IM3) of 540, "
-             "about 22 to 1.  The same two operations alone, 12 x 12 bits unsigned and 12 + 12 "
-             "bits, today:\n")
-    L.append(md_table(["", "generic gates", "iCE40 SB_LUT4", "SB_CARRY"],
-                      [["12 x 12 multiplier", m["gates"], m["lut"], m["carry"]],
-                       ["12-bit adder", a["gates"], a["lut"], a["carry"]],
-                       ["ratio", f"{m['gates'] / max(a['gates'], 1):.1f}",
-                        f"{m['lut'] / max(a['lut'], 1):.1f}", "-"]]))
-    L.append("")
-
-    L.append("## Conclusions\n")
-    L.append(conclusions(by, acc, mva))
-    L.append("")
-    write_atomic(args.out, "\n".join(L))
+    if not (pf and pp):
+        return None
+    return [["paper_pipe (unpipelined)", LATENCY["paper_pipe"], pp["hx8k_lut4"], pp["hx8k_ff"],
+             pp["hx8k_ram40"], pp["fmax_hx8k_mhz"]],
+            ["paper_fast", LATENCY["paper_fast"], pf["hx8k_lut4"], pf["hx8k_ff"], pf["hx8k_ram40"],
+             pf["fmax_hx8k_mhz"]]]
 
 
-def conclusions(by, acc, mva):
-    """Plain words; every comparison is computed from this run's numbers."""
-    def v(cfg, col):
-        r = by.get(cfg)
-        return num(r[col]) if r else None
+def render_report(data):
+    """docs/hardware.md from the report's data (scripts/templates/hardware.md.j2)."""
+    m = blocks.load()
+    by = {r["config"]: r for r in data["cost"]}
+    mva = data["mult_vs_add"]
+    shell = ["rtl/" + f for f in blocks.fileset(m, "shell")]
+    own = {b: "rtl/" + m["blocks"][b]["files"][-1] for b in ("fig2", "pipe", "paper_fast")}
+    ctx = {
+        "d": data, "md_table": md_table, "own": own, "shell": shell,
+        "formula_rows": formula_rows(data), "accuracy_rows": accuracy_rows(data),
+        "operation_rows": operation_rows(data), "paper_count": paper_count(data),
+        "shifters": shifter_words(data), "up5k_polar": up5k_polar_fmax(data, m),
+        "cost_header": [h for _, h in COST_COLUMNS],
+        "cost_rows": [[r[k] for k, _ in COST_COLUMNS] for r in data["cost"]],
+        "random_exp": len(str(data["n_random"])) - 1,
+        "sweep_rows": sweep_rows(data), "spread": data.get("seed_spread"),
+        "fast_rows": fast_rows(by), "fmax_target": FMAX_TARGET_MHZ,
+        "paper_ratio": PAPER_MULTIPLIER_ELEMENTS / PAPER_ADDER_ELEMENTS,
+        "paper_elements": (PAPER_MULTIPLIER_ELEMENTS, PAPER_ADDER_ELEMENTS),
+        "mva_rows": [["12 x 12 multiplier", mva["m12"]["gates"], mva["m12"]["lut"], mva["m12"]["carry"]],
+                     ["12-bit adder", mva["a12"]["gates"], mva["a12"]["lut"], mva["a12"]["carry"]],
+                     ["ratio", f"{mva['m12']['gates'] / max(mva['a12']['gates'], 1):.1f}",
+                      f"{mva['m12']['lut'] / max(mva['a12']['lut'], 1):.1f}", "-"]],
+        "conclusions": conclusions(data),
+    }
+    return pages.render("hardware.md.j2", **ctx)
 
-    def cmp(a, b):
-        return "less" if a < b else "more"
 
-    s = []
+def more_or_less(a, b, more="more", less="less"):
+    return less if a < b else more
+
+
+def wins(data):
+    """(7) against (2) and (3) at one result per clock and with one PROM."""
+    by = {r["config"]: r for r in data["cost"]}
+    L = {c: cost_value(by, c, "hx8k_lut4") for c in by}
+    G = {c: cost_value(by, c, "generic_gates") for c in by}
+    R = {c: cost_value(by, c, "mres_s_hx8k") for c in by}
+    ops = data["operations"]
+    p, k, i = L["paper_pipe"], L["kim_pipe"], L["ikedo_pipe"]
+    lo, hi = sorted((k / p, i / p))
+    cheaper = p < k and p < i
+    head = ("Where (7) wins: against (2) and (3)." if cheaper else
+            "Against (2) and (3), (7) is not the cheapest.")
+    mem = (ops["paper"]["mem"], ops["kim"]["mem"], ops["ikedo"]["mem"])
+    fewer_proms = mem[0] < mem[1] and mem[0] < mem[2]
+    faster = R["paper_pipe"] > R["kim_pipe"] and R["paper_pipe"] > R["ikedo_pipe"]
+    also = []
+    if fewer_proms:
+        also.append("needs fewer PROM copies (%d against %d and %d)" % mem)
+    if faster:
+        also.append("runs faster, because (2) and (3) chain two multipliers")
+    parts = [f"At one result per clock the (7) block takes {p:.0f} HX8K LUTs against {k:.0f} "
+             f"for Kim's (2) ({k / p:.1f} times) and {i:.0f} for corrected Ikedo (3) "
+             f"({i / p:.1f} times); in generic gates {G['paper_pipe']:.0f} against "
+             f"{G['kim_pipe']:.0f} and {G['ikedo_pipe']:.0f}."]
+    if also:
+        parts.append(" It also %s: " % " and ".join(also))
+    else:
+        parts.append(" Its PROM copies (%d against %d and %d) and its speed: " % mem)
+    parts.append(f"{R['paper_pipe']:.0f} against {R['kim_pipe']:.0f} and {R['ikedo_pipe']:.0f} "
+                 "million results per second on the HX8K.")
+    ps, ks, iss = L["paper_seq"], L["kim_seq"], L["ikedo_seq"]
+    same_order = (ps < ks and ps < iss) == cheaper
+    parts.append(f"  With one PROM each the {'gap is the same' if same_order else 'order changes'}: "
+                 f"{ps:.0f} against {ks:.0f} and {iss:.0f} LUTs.")
+    claim = ("holds" if lo >= 1.5 else "holds only narrowly" if lo > 1 else "does not hold")
+    by_paper = (f", not by the {data_ratio():.0f} of its multiplier-to-adder argument: the tables, "
+                "registers, adders and handshakes are costs every form shares."
+                if hi < data_ratio() else ".")
+    parts.append(f"  The paper's claim that (2) and (3) cost much more hardware {claim}, by "
+                 f"{lo:.1f} to {hi:.1f} times in LUTs{by_paper}")
+    return "**%s** %s" % (head, "".join(parts))
+
+
+def data_ratio():
+    return PAPER_MULTIPLIER_ELEMENTS / PAPER_ADDER_ELEMENTS
+
+
+def same_bits(data, a, b):
+    """Whether formulas a and b show the same accuracy (worst, rms, where)
+    on every sweep run for both."""
+    acc = accuracy_by(data)
+    keys = [mode for (f, mode) in acc if f == a and (b, mode) in acc]
+    return bool(keys) and all({k: acc[(a, mode)][k] for k in ("worst", "rms", "at")}
+                              == {k: acc[(b, mode)][k] for k in ("worst", "rms", "at")}
+                              for mode in keys)
+
+
+def ties(data):
+    """(5) against (7): the same bits, an incrementer against a subtractor."""
+    by = {r["config"]: r for r in data["cost"]}
+    L = {c: cost_value(by, c, "hx8k_lut4") for c in by}
+    d_pipe = (L["pts_pipe"] - L["paper_pipe"]) / L["paper_pipe"]
+    d_seq = (L["pts_seq"] - L["paper_seq"]) / L["paper_seq"]
+    tie = abs(d_pipe) < 0.05 and abs(d_seq) < 0.05
+    if (d_pipe < 0) != (d_seq < 0):
+        direction = "in opposite directions"
+    else:
+        direction = "both in favour of %s" % ("(5)" if d_pipe < 0 else "(7)")
+    verdict = ("On an FPGA the paper's step from (5) to (7) is a tie." if tie else
+               "The paper's step from (5) to (7) %s logic here." % (
+                   "saves" if d_pipe > 0 and d_seq > 0 else "costs" if d_pipe < 0 and d_seq < 0
+                   else "both saves and costs"))
+    bits = ("(5) and (7) give the same bits on every input (their exact sums are equal; tested "
+            "exhaustively at 8/8)" if same_bits(data, "pts", "paper") else
+            "(5) and (7) should give the same bits (their exact sums are equal), but their "
+            "accuracy differs in this run")
+    return (f"**{'Where it ties: (5).' if tie else 'Against (5).'}** {bits} and differ by an "
+            f"incrementer against a subtractor: {L['pts_pipe']:.0f} against "
+            f"{L['paper_pipe']:.0f} LUTs at one result per clock, {L['pts_seq']:.0f} against "
+            f"{L['paper_seq']:.0f} with one PROM: {abs(d_pipe) * 100:.0f} and "
+            f"{abs(d_seq) * 100:.0f} per cent, {direction}.  {verdict}")
+
+
+def cartesian(data):
+    by = {r["config"]: r for r in data["cost"]}
+    v = lambda c, col: cost_value(by, c, col)  # noqa: E731
+    ops = data["operations"]["cart"]
+    ram, pram = v("cart", "hx8k_ram40"), v("paper_pipe", "hx8k_ram40")
+    rams = lambda n: "no block RAM" if not n else "%.0f SB_RAM40_4K" % n  # noqa: E731
+    same_rate = v("cart", "clocks_per_result") == v("paper_pipe", "clocks_per_result")
+    logic = more_or_less(v("paper_pipe", "hx8k_lut4"), v("cart", "hx8k_lut4"))
+    memory = more_or_less(pram, ram, less="less")
+    if pram == ram:
+        memory = "as much"
+    dsp_moves = v("cart", "up5k_mac16") >= ops["mult"] > 0
+    cheaper_up5k = v("cart", "up5k_lut4") < v("paper_pipe", "up5k_lut4") and ram <= pram
+    return (f"**Against the Cartesian form (1).** {count_words(ops['mult'], 'multiplier').capitalize()} "
+            f"and {'no table' if not ops['mem'] else count_words(ops['mem'], 'table')}: "
+            f"{v('cart', 'hx8k_lut4'):.0f} HX8K LUTs and {rams(ram)}, against "
+            f"{v('paper_pipe', 'hx8k_lut4'):.0f} LUTs and {rams(pram)} for (7)"
+            f"{' at the same rate' if same_rate else ''}, so (7) uses {logic} logic and "
+            f"{memory} memory.  On the UP5K the Cartesian block "
+            f"{'moves its multipliers into SB_MAC16' if dsp_moves else 'keeps multipliers in logic'}: "
+            f"{v('cart', 'up5k_lut4'):.0f} LUTs, {v('cart', 'up5k_mac16'):.0f} SB_MAC16 and "
+            f"{rams(v('cart', 'up5k_ram40'))}, against {v('paper_pipe', 'up5k_lut4'):.0f} LUTs, "
+            f"{v('paper_pipe', 'up5k_mac16'):.0f} SB_MAC16 and {rams(v('paper_pipe', 'up5k_ram40'))} "
+            f"for (7): with DSP blocks the Cartesian form is the "
+            f"{'cheaper' if cheaper_up5k else 'dearer'} block.  What (7) keeps is its input: four "
+            "angle codes instead of six components, and a normal perturbed by adding to its angles, "
+            "the reason the paper keeps vectors polar.")
+
+
+def one_prom(data):
+    by = {r["config"]: r for r in data["cost"]}
+    L = {c: cost_value(by, c, "hx8k_lut4") for c in by}
+    R = {c: cost_value(by, c, "mres_s_hx8k") for c in by}
+    ram = {c: cost_value(by, c, "hx8k_ram40") for c in ("paper_pipe", "paper_seq")}
+    lookups = next(f for f in data["formulas"] if f["name"] == "paper")["lookups"]
+    saved = L["paper_pipe"] - L["paper_seq"]
+    per_pipe, per_seq = L["paper_pipe"] / R["paper_pipe"], L["paper_seq"] / R["paper_seq"]
+    loses = R["fig2"] < R["paper_pipe"]
+    return (f"**{'Where (7) loses: the one-PROM trade-off.' if loses else 'The one-PROM trade-off.'}** "
+            f"Reading one PROM {count_words(lookups, 'time')} saves "
+            f"{ram['paper_pipe'] - ram['paper_seq']:.0f} of {ram['paper_pipe']:.0f} block RAMs and "
+            f"{'%.0f LUTs' % saved if saved >= 0 else 'no LUTs (it costs %.0f more)' % -saved} "
+            f"({L['paper_pipe']:.0f} to {L['paper_seq']:.0f}; the paper-named Fig. 2 block "
+            f"{L['fig2']:.0f}) for {fraction_words(R['fig2'] / R['paper_pipe'])} of the "
+            f"throughput: {R['fig2']:.0f} million results per second against "
+            f"{R['paper_pipe']:.0f}. Per result per second the "
+            f"{'pipelined' if per_pipe < per_seq else 'one-PROM'} blocks are the cheaper ones.")
+
+
+def accuracy_words(data):
+    acc = accuracy_by(data)
+    ka, ia, pa, sa = (acc.get((f, "random")) for f in ("kim", "ikedo", "paper", "pts"))
+    ca = acc.get(("cart", "random"))
+    best = min(x["worst"] for x in (ka, ia, pa, sa))
+    leaders = [n for n, x in (("(7)", pa), ("(5)", sa)) if x["worst"] == best]
+    lead = (" and ".join(leaders) + (" are the most accurate polar forms" if len(leaders) == 2
+                                     else " is the most accurate polar form")
+            if leaders else "(2) or (3), not (7), is the most accurate polar form")
+    worse = ka["worst"] > pa["worst"] and ia["worst"] > pa["worst"]
+    return (f"**Accuracy.** With the same table and one final rounding, {lead}: worst "
+            f"{pa['worst']:.2f} LSB against {ka['worst']:.2f} (Kim) and {ia['worst']:.2f} (Ikedo) "
+            "on the same random vectors at 12/12"
+            + ("; products of two or three saturated cosines cost (2) and (3) their extra LSBs."
+               if worse else ".")
+            + f"  The Cartesian form from rounded components: {ca['worst']:.2f} LSB, "
+            f"RMS {ca['rms']:.2f}.")
+
+
+def fast_words(data):
+    by = {r["config"]: r for r in data["cost"]}
+    v = lambda c, col: cost_value(by, c, col)  # noqa: E731
+    fast, pipe = v("paper_fast", "fmax_hx8k_mhz"), v("paper_pipe", "fmax_hx8k_mhz")
+    if fast is None or pipe is None:
+        return None
+    met = "meets" if fast >= FMAX_TARGET_MHZ else "misses"
+    extra_ff = v("paper_fast", "hx8k_ff") - v("paper_pipe", "hx8k_ff")
+    extra_clk = LATENCY["paper_fast"] - LATENCY["paper_pipe"]
+    copies = data["operations"]["paper"]["mem"]
+    return (f"**Our fast block** (paper_fast) {met} the {FMAX_TARGET_MHZ} MHz target on the HX8K: "
+            f"{fast:.1f} MHz at seed 1 against {pipe:.1f} MHz unpipelined, for {extra_clk} more "
+            f"clock{'' if extra_clk == 1 else 's'} of latency ({LATENCY['paper_fast']} instead of "
+            f"{LATENCY['paper_pipe']}) and {abs(extra_ff):.0f} {'more' if extra_ff >= 0 else 'fewer'} "
+            f"flip-flops, with {v('paper_fast', 'hx8k_ram40'):.0f} SB_RAM40_4K "
+            f"({count_words(copies, 'PROM1 copy', 'PROM1 copies')}: one read port per block RAM).")
+
+
+def multiplier_words(data):
+    m, a = data["mult_vs_add"]["m12"], data["mult_vs_add"]["a12"]
+    g, lut = m["gates"] / max(a["gates"], 1), m["lut"] / max(a["lut"], 1)
+    holds = ("the direction holds, multipliers dominate the arithmetic" if g > 1 and lut > 1 else
+             "the direction does not hold here")
+    return (f"**The paper's {PAPER_MULTIPLIER_ELEMENTS} against {PAPER_ADDER_ELEMENTS}.** A 12-bit "
+            f"multiplier against a 12-bit adder is {g:.0f} to 1 in generic gates and {lut:.0f} to 1 in "
+            f"iCE40 LUTs here, against {data_ratio():.0f} to 1 for the paper's catalogue parts: "
+            f"{holds}.  But on an FPGA with DSP blocks (the UP5K's SB_MAC16) a multiplier costs no "
+            "LUTs, and the comparison turns on block RAM and DSP counts instead.")
+
+
+def conclusions(data):
+    """Plain words; every comparison is computed from this run's numbers.
+    The bullets whose blocks or sweeps this run lacks are left out."""
+    by = {r["config"]: r for r in data["cost"]}
+    acc = accuracy_by(data)
+    out = []
     need = ("paper_pipe", "kim_pipe", "ikedo_pipe", "pts_pipe", "cart", "paper_seq", "pts_seq",
             "kim_seq", "ikedo_seq", "fig2")
     if all(c in by for c in need):
-        L = {c: v(c, "hx8k_lut4") for c in need}
-        G = {c: v(c, "generic_gates") for c in need}
-        R = {c: v(c, "mres_s_hx8k") for c in need}
-        s.append(f"* **Where (7) wins: against (2) and (3).** At one result per clock the "
-                 f"(7) block takes {L['paper_pipe']:.0f} HX8K LUTs against {L['kim_pipe']:.0f} "
-                 f"for Kim's (2) ({L['kim_pipe'] / L['paper_pipe']:.1f} times) and "
-                 f"{L['ikedo_pipe']:.0f} for corrected Ikedo (3) "
-                 f"({L['ikedo_pipe'] / L['paper_pipe']:.1f} times); in generic gates "
-                 f"{G['paper_pipe']:.0f} against {G['kim_pipe']:.0f} and {G['ikedo_pipe']:.0f}. "
-                 "It also needs fewer PROM copies (3 against 5 and 4) and runs faster, because "
-                 "(2) and (3) chain two multipliers: "
-                 f"{R['paper_pipe']:.0f} against {R['kim_pipe']:.0f} and {R['ikedo_pipe']:.0f} "
-                 "million results per second on the HX8K.  With one PROM each the gap is the "
-                 f"same: {L['paper_seq']:.0f} against {L['kim_seq']:.0f} and {L['ikedo_seq']:.0f} "
-                 f"LUTs.  The paper's claim that (2) and (3) cost much more hardware holds, by "
-                 f"{min(L['kim_pipe'], L['ikedo_pipe']) / L['paper_pipe']:.1f} to "
-                 f"{max(L['kim_pipe'], L['ikedo_pipe']) / L['paper_pipe']:.1f} times in LUTs, "
-                 "not by the 22 of its multiplier-to-adder argument: the tables, registers, "
-                 "adders and handshakes are costs every form shares.")
-        s.append(f"* **Where it ties: (5).** (5) and (7) give the same bits on every input "
-                 "(their exact sums are equal; tested exhaustively at 8/8) and differ by an "
-                 f"incrementer against a subtractor: {L['pts_pipe']:.0f} against "
-                 f"{L['paper_pipe']:.0f} LUTs at one result per clock, {L['pts_seq']:.0f} "
-                 f"against {L['paper_seq']:.0f} with one PROM: "
-                 f"{abs(L['pts_pipe'] - L['paper_pipe']) / L['paper_pipe'] * 100:.0f} and "
-                 f"{abs(L['pts_seq'] - L['paper_seq']) / L['paper_seq'] * 100:.0f} per cent, in "
-                 "opposite directions.  On an FPGA the paper's step from (5) to (7) is a tie.")
-        s.append(f"* **Against the Cartesian form (1).** Three multipliers and no table: "
-                 f"{L['cart']:.0f} HX8K LUTs and no block RAM, against {L['paper_pipe']:.0f} "
-                 f"LUTs and 9 SB_RAM40_4K for (7) at the same rate, so (7) uses "
-                 f"{cmp(L['paper_pipe'], L['cart'])} logic and more memory.  On the UP5K the "
-                 f"Cartesian block moves its multipliers into SB_MAC16: "
-                 f"{v('cart', 'up5k_lut4'):.0f} LUTs, {v('cart', 'up5k_mac16'):.0f} SB_MAC16 "
-                 f"and no block RAM, against {v('paper_pipe', 'up5k_lut4'):.0f} LUTs, "
-                 f"{v('paper_pipe', 'up5k_mac16'):.0f} SB_MAC16 and 9 SB_RAM40_4K for (7): with "
-                 "DSP blocks the Cartesian form is the cheaper block.  What (7) keeps is its "
-                 "input: four angle codes instead of six components, and a normal perturbed "
-                 "by adding to its angles, the reason the paper keeps vectors polar.")
-        s.append(f"* **Where (7) loses: the one-PROM trade-off.** Reading one PROM three "
-                 f"times saves 6 of 9 block RAMs and {L['paper_pipe'] - L['paper_seq']:.0f} "
-                 f"LUTs ({L['paper_pipe']:.0f} to {L['paper_seq']:.0f}; the paper-named "
-                 f"Fig. 2 block {L['fig2']:.0f}) for a third of the throughput: "
-                 f"{R['fig2']:.0f} million results per second against {R['paper_pipe']:.0f}. "
-                 "Per result per second the pipelined blocks are the cheaper ones.")
-    ka, ia, pa = acc.get(("kim", "random")), acc.get(("ikedo", "random")), acc.get(("paper", "random"))
-    ca = acc.get(("cart", "random"))
-    if ka and ia and pa and ca:
-        s.append(f"* **Accuracy.** With the same table and one final rounding, (7) and (5) are "
-                 f"the most accurate polar forms: worst {pa['worst']:.2f} LSB against "
-                 f"{ka['worst']:.2f} (Kim) and {ia['worst']:.2f} (Ikedo) on the same random "
-                 "vectors at 12/12; products of two or three saturated cosines cost (2) and "
-                 f"(3) their extra LSBs.  The Cartesian form from rounded components: "
-                 f"{ca['worst']:.2f} LSB, RMS {ca['rms']:.2f}.")
-    fast, pipe = v("paper_fast", "fmax_hx8k_mhz"), v("paper_pipe", "fmax_hx8k_mhz")
-    if fast is not None and pipe is not None:
-        met = "meets" if fast >= 100 else "misses"
-        s.append(f"* **Our fast block** (paper_fast) {met} the 100 MHz target on the HX8K: "
-                 f"{fast:.1f} MHz at seed 1 against {pipe:.1f} MHz unpipelined, for 2 more "
-                 f"clocks of latency (6 instead of 4) and {v('paper_fast', 'hx8k_ff') - v('paper_pipe', 'hx8k_ff'):.0f} "
-                 "more flip-flops, with 9 SB_RAM40_4K (three PROM1 copies: one read port "
-                 "per block RAM).")
-    m, a = mva["m12"], mva["a12"]
-    s.append(f"* **The paper's 11998 against 540.** A 12-bit multiplier against a 12-bit adder "
-             f"is {m['gates'] / max(a['gates'], 1):.0f} to 1 in generic gates and "
-             f"{m['lut'] / max(a['lut'], 1):.0f} to 1 in iCE40 LUTs here, against 22 to 1 for "
-             "the paper's catalogue parts: the direction holds, multipliers dominate the "
-             "arithmetic.  But on an FPGA with DSP blocks (the UP5K's SB_MAC16) a multiplier "
-             "costs no LUTs, and the comparison turns on block RAM and DSP counts instead.")
-    return "\n".join(s)
+        out += [wins(data), ties(data), cartesian(data), one_prom(data)]
+    if all((f, "random") in acc for f in ("kim", "ikedo", "paper", "pts", "cart")):
+        out.append(accuracy_words(data))
+    fast = fast_words(data)
+    if fast:
+        out.append(fast)
+    out.append(multiplier_words(data))
+    return out
 
 
 def fast_sweep(sweep_dir):
@@ -533,43 +677,51 @@ def parse_report(text):
     acc = {}
     for r in md_rows(accuracy)[1:]:
         f = r[0].split()[-1]
-        acc[(f, "random")] = {"worst": float(r[4]), "rms": float(r[5]), "at": r[6]}
+        acc[(f, "random")] = {"worst": float(r[4]), "rms": float(r[5]), "at": r[6],
+                              "equation": r[0].split()[0]}
         if r[1][:1].isdigit():
             acc[(f, "exhaustive")] = {"worst": float(r[1]), "rms": float(r[2]),
                                       "vectors": int(r[3])}
     return by, acc
 
 
-README_ROWS = [("kim_pipe", "polardot_kim", "(2)"), ("ikedo_pipe", "polardot_ikedo", "(3) corrected"),
-               ("pts_pipe", "polardot_pts", "(5)"), ("paper_pipe", "polardot_paper", "(7)"),
-               ("paper_fast", "polardot_paper_fast", "(7), pipelined, latency 6"),
-               ("cart", "polardot_cart", "(1)")]
+# The README's rows: block, and the formula's label beside its equation.
+README_ROWS = [("kim_pipe", ""), ("ikedo_pipe", " corrected"), ("pts_pipe", ""), ("paper_pipe", ""),
+               ("paper_fast", ", pipelined, latency %d" % LATENCY["paper_fast"]), ("cart", "")]
 
 
 def readme_summary(by, acc):
-    """The README's summary of docs/hardware.md: one result per clock on the
-    HX8K, each block's logic, block RAM, Fmax and worst error, and the
+    """The README's summary of docs/hardware.md (its generated block
+    cost-summary, scripts/templates/cost-summary.md.j2): one result per clock
+    on the HX8K, each block's logic, block RAM, Fmax and worst error, and the
     verdict on the paper's claim computed from them."""
-    L = ["| block | formula | SB_LUT4 | SB_RAM40_4K | Fmax | worst error (12/12) |",
-         "|---|---|---:|---:|---:|---:|"]
-    for cfg, top, formula in README_ROWS:
-        r = by[cfg]
+    m = blocks.load()
+    rows = []
+    for cfg, label in README_ROWS:
+        r, blk = by[cfg], m["blocks"][cfg]
         fm = num(r["fmax_hx8k_mhz"])
-        f = "paper" if cfg.startswith("paper") else cfg.split("_")[0]
-        L.append("| `%s` | %s | %s | %s | %s | %.2f LSB |"
-                 % (top, formula, r["hx8k_lut4"], r["hx8k_ram40"],
-                    "%.0f MHz" % fm if fm is not None else "-", acc[(f, "random")]["worst"]))
-    lut = {c: num(by[c]["hx8k_lut4"]) for c, _, _ in README_ROWS}
+        rows.append({"top": blk["top"],
+                     "formula": acc[(blk["formula"], "random")]["equation"] + label,
+                     "lut": r["hx8k_lut4"], "ram": r["hx8k_ram40"],
+                     "fmax": "%.0f MHz" % fm if fm is not None else "-",
+                     "worst": acc[(blk["formula"], "random")]["worst"]})
+    lut = {c: num(by[c]["hx8k_lut4"]) for c, _ in README_ROWS}
     lo, hi = sorted((lut["kim_pipe"] / lut["paper_pipe"], lut["ikedo_pipe"] / lut["paper_pipe"]))
-    tie = abs(lut["pts_pipe"] - lut["paper_pipe"]) / lut["paper_pipe"] * 100
-    up = {c: num(by[c]["up5k_lut4"]) for c in ("cart", "paper_pipe")}
-    L.append("")
-    L.append("On the HX8K, (2) and (3) take %.1f to %.1f times the LUTs of (7), and (5), which "
-             "gives the same bits, takes %.0f %% %s. On the UP5K, whose SB_MAC16 blocks carry the "
-             "Cartesian form's multipliers, (1) takes %.0f LUTs against %.0f for (7)."
-             % (lo, hi, tie, "fewer" if lut["pts_pipe"] < lut["paper_pipe"] else "more",
-                up["cart"], up["paper_pipe"]))
-    return "\n".join(L) + "\n"
+    def figures(f, mode):
+        a = acc.get((f, mode)) or {}
+        return {k: a.get(k) for k in ("worst", "rms", "at", "vectors")}
+    same = all(figures("pts", k) == figures("paper", k) for k in ("random", "exhaustive"))
+    return pages.render(
+        "cost-summary.md.j2", rows=rows, lo=lo, hi=hi,
+        tie=abs(lut["pts_pipe"] - lut["paper_pipe"]) / lut["paper_pipe"] * 100,
+        fewer_or_more="fewer" if lut["pts_pipe"] < lut["paper_pipe"] else "more",
+        same_bits="which gives the same bits" if same else "whose bits differ in this run",
+        up={c: num(by[c]["up5k_lut4"]) for c in ("cart", "paper_pipe")})
+
+
+def manifest_formulas():
+    """Every formula a block of rtl/blocks.json computes."""
+    return sorted({b["formula"] for b in blocks.load()["blocks"].values()})
 
 
 def section(text, title):
@@ -591,8 +743,9 @@ def check(args):
     for r in cost:
         if not any(ln.startswith(f"| {r['config']} |") for ln in section(text, "Cost") or []):
             problems.append(f"cost row {r['config']} missing")
-    for f in ORDER:
-        if not any(ln.startswith(f"| {FORMULAS[f][0]} {f} |") for ln in section(text, "Accuracy") or []):
+    for f in manifest_formulas():
+        if not any(ln.split("|")[1].strip().endswith(") " + f)
+                   for ln in section(text, "Accuracy") or []):
             problems.append(f"accuracy row {f} missing")
     if not os.path.exists(args.png) or os.path.getsize(args.png) < 2000:
         problems.append(f"chart {args.png} missing or empty")
@@ -637,21 +790,32 @@ def main():
     ap.add_argument("--check", action="store_true",
                     help="after writing, check the report (and --against, the committed one)")
     ap.add_argument("--against", help="the committed docs/hardware.md, for --check")
-    ap.add_argument("--build", required=True)
-    ap.add_argument("--cost", required=True)
+    ap.add_argument("--build")
+    ap.add_argument("--cost")
     ap.add_argument("--out", required=True)
-    ap.add_argument("--png", required=True)
+    ap.add_argument("--png")
+    ap.add_argument("--json", help="also keep the run's data in this file (docs/hardware.json)")
+    ap.add_argument("--render-from", metavar="JSON",
+                    help="run nothing: write the page (--out) from a saved --json")
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--sweep", help="cost.sh --sweep output directory (the fast block search)")
     ap.add_argument("--seeds", type=int, default=10,
                     help="nextpnr seeds for the fast block's Fmax spread (0: none)")
     args = ap.parse_args()
+    if args.render_from:
+        with open(args.render_from) as fh:
+            write_atomic(args.out, render_report(json.load(fh)))
+        print(f"report.py: wrote {args.out} from {args.render_from}")
+        return 0
+    missing = [o for o in ("build", "cost", "png") if not getattr(args, o)]
+    if missing:
+        ap.error("the following arguments are required: " + ", ".join("--" + o for o in missing))
     try:
         write_report(args)
     except subprocess.CalledProcessError as e:
         sys.stderr.write(f"report.py: {' '.join(e.cmd)} failed:\n{e.stderr}\n")
         return 1
-    except FileNotFoundError as e:
+    except (FileNotFoundError, tooljson.ToolOutputError) as e:
         sys.stderr.write(f"report.py: {e}\n")
         return 1
     print(f"report.py: wrote {args.out} and {args.png}")

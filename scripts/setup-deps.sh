@@ -3,10 +3,11 @@
 # Install what polardot needs from Debian's packages: apt-get when root,
 # otherwise print the exact command and stop.
 set -euo pipefail
-# python3-pytest runs the scripts' tests (CTest scripts.pytest); xvfb and
+# python3-pytest runs the scripts' tests (CTest scripts.pytest), python3-jinja2
+# fills the pages' templates (scripts/templates/, make bench, make report); xvfb and
 # imagemagick (its `import`) are what make wave-png needs besides gtkwave
 # (scripts/wave-screenshot.sh).
-packages=(g++ make cmake python3 verilator catch2 libcli11-dev libsystemc-dev libpng-dev yosys nextpnr-ice40 gnuplot-nox gtkwave iverilog clang clang-tidy libclang-rt-14-dev python3-pytest xvfb imagemagick)
+packages=(g++ make cmake python3 verilator catch2 libcli11-dev libsystemc-dev libpng-dev yosys nextpnr-ice40 gnuplot-nox gtkwave iverilog clang clang-tidy libclang-rt-14-dev python3-pytest python3-jinja2 xvfb imagemagick)
 missing=()
 for p in "${packages[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then

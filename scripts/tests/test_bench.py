@@ -10,6 +10,7 @@ import sys
 import pytest
 
 import bench
+import tooljson
 
 SCRIPTS = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -175,3 +176,145 @@ def test_main_keeps_its_figures_and_the_page_renders_again_from_them(tmp_path, m
     monkeypatch.setattr(sys, "argv", ["bench.py", "--out", str(page), "--render-from", str(saved)])
     bench.main()
     assert page.read_text() == first
+
+
+# ------------------------------------------------------------ recorded tool JSON
+DATA = os.path.join(os.path.dirname(os.path.abspath(__file__)), "data")
+ROOT = os.path.dirname(SCRIPTS)
+
+
+def recorded(name):
+    with open(os.path.join(DATA, name)) as f:
+        return f.read()
+
+
+def fake_tools(monkeypatch, files, calls=None):
+    """bench.run replaced: a tool asked for --json FILE or --summary-json
+    FILE gets the recorded document files[tool] written there."""
+    def run(cmd, **kw):
+        if calls is not None:
+            calls.append(cmd)
+        for opt in ("--json", "--summary-json"):
+            if opt in cmd:
+                with open(cmd[cmd.index(opt) + 1], "w") as f:
+                    f.write(recorded(files[os.path.basename(cmd[0])]))
+        return ""
+    monkeypatch.setattr(bench, "run", run)
+
+
+def args(**kw):
+    a = dict(reps=2, vectors=300, trace_vectors=30, tool_vectors=1000, icarus_vectors=10,
+             icarus_reps=1, jobs=2)
+    a.update(kw)
+    return type("Args", (), a)
+
+
+def test_bench_main_reads_polardot_bench_json(monkeypatch, tmp_path):
+    calls = []
+    fake_tools(monkeypatch, {"polardot-bench": "bench.json"}, calls)
+    figs, sizes = bench.bench_main("build", args(), str(tmp_path))
+    assert "--json" in calls[0]
+    assert figs == tooljson.bench_figures(recorded("bench.json"))
+    assert figs["golden"]["results"] == 300 and sizes == {}
+
+
+def test_variant_rounds_merge_the_json_of_each_round(monkeypatch, tmp_path):
+    fake_tools(monkeypatch, {"polardot-bench-variant-project": "bench.json"})
+    (figs,) = bench.rounds(["build/polardot-bench-variant-project"], args(reps=3), str(tmp_path))
+    one = tooljson.bench_figures(recorded("bench.json"))["bare/pipe"]
+    assert figs["bare/pipe"]["reps"] == 3 and figs["bare/pipe"]["median"] == one["median"]
+    assert figs["bare/pipe"]["passed"]
+
+
+def test_user_tools_read_the_summary_json(monkeypatch):
+    fake_tools(monkeypatch, {"polardot-sim": "sim-summary.json", "polardot-sim-sc": "sim-summary.json"})
+    u = bench.bench_user_tools("build", args())
+    rate_ = json.loads(recorded("sim-summary.json"))["results_per_second"]
+    assert set(u) == {"cpp/pipe", "cpp/seq", "systemc/pipe", "systemc/seq"}
+    assert u["cpp/pipe"]["median"] == rate_ and u["cpp/pipe"]["reps"] == 2
+
+
+def test_a_failed_summary_or_a_malformed_document_stops_the_bench(monkeypatch, tmp_path):
+    failed = json.loads(recorded("sim-summary.json"))
+    failed.update(passed=False, mismatches=3)
+    (tmp_path / "failed.json").write_text(json.dumps(failed))
+    monkeypatch.setattr(sys.modules[__name__], "DATA", str(tmp_path))
+    fake_tools(monkeypatch, {"polardot-sim": "failed.json", "polardot-sim-sc": "failed.json"})
+    with pytest.raises(SystemExit, match="did not pass \\(3 mismatches\\)"):
+        bench.bench_user_tools("build", args())
+    (tmp_path / "bad.json").write_text('{"tool": "polardot-bench", "figures": [{"name": "golden"}]}')
+    fake_tools(monkeypatch, {"polardot-bench": "bad.json"})
+    with pytest.raises(SystemExit, match="no 'results'"):
+        bench.bench_main("build", args(), str(tmp_path))
+
+
+def test_the_page_renders_from_recorded_figures():
+    d = data()
+    d["figures"] = tooljson.bench_figures(recorded("bench.json"))
+    text = bench.render_page(d)
+    g = d["figures"]["golden"]
+    assert "| golden model alone (`GoldenModel::dot`, table built once) | %s |" % bench.rs(g) in text
+    assert "Every loop's results, folded into one fingerprint, equal the golden model's" in text
+
+
+def test_the_committed_page_is_its_json_rendered():
+    with open(os.path.join(ROOT, "docs", "performance.json")) as f:
+        saved = json.load(f)
+    with open(os.path.join(ROOT, "docs", "performance.md")) as f:
+        assert bench.render_page(saved) == f.read()
+
+
+# ------------------------------------------------------------ words follow the numbers
+def test_a_loop_with_another_fingerprint_is_named():
+    d = data()
+    text = bench.render_page(d)
+    assert "folded into one fingerprint, equal the golden model's" in text
+    d["figures"]["sweep/seq"]["fingerprint"] = "1"
+    text = bench.render_page(d)
+    assert "The fingerprints of sweep/seq differ from their stream's" in text
+    assert "folded into one fingerprint, equal" not in text
+
+
+def test_icarus_disagreement_is_said():
+    d = data()
+    for k in ("pipe", "seq"):
+        d["icarus"]["icarus"][k]["agree"] = True
+    assert "on every vector of the run: they agree." in bench.render_page(d)
+    d["icarus"]["icarus"]["seq"]["agree"] = False
+    assert "on every vector of the run: they differ (seq)." in bench.render_page(d)
+
+
+def test_clock_comparisons_follow_the_figures():
+    d = data()
+    assert "the two-evaluation clock is 1.37x and 1.49x as fast." in bench.render_page(d)
+    d["figures"]["bare4/pipe"] = fig(2.0e7)
+    d["figures"]["bare4/seq"] = fig(9e6)
+    assert "the two-evaluation clock is slower: 0.83x and 0.85x as fast." in bench.render_page(d)
+    assert "runs 1.4 times as many clocks a second" in bench.render_page(d)
+    d["figures"]["bare/seq"] = fig(4e6)
+    assert "runs fewer (0.7 times as many) clocks a second" in bench.render_page(d)
+
+
+def test_checking_cost_words_follow_the_figures():
+    d = data()
+    why = target(d, "Checking bench at 75% of the bare loop")["why"]
+    assert "checking it costs more than running it" in why
+    assert "about two golden evaluations" in why  # 20 ns left, 8.4 ns a golden result
+    d["figures"]["golden"] = fig(1.5e8)  # 6.7 ns a result
+    assert "about three golden evaluations" in target(d, "Checking bench at 75% of the bare loop")["why"]
+    d["figures"]["golden"] = fig(5e7)  # 20 ns a result
+    assert "about one golden evaluation." in target(d, "Checking bench at 75% of the bare loop")["why"]
+    d["figures"]["check/pipe"] = fig(1.0e7)  # 40 ns of checking against 60 ns of running
+    why = target(d, "Checking bench at 75% of the bare loop")["why"]
+    assert "Checking the model costs less than running it" in why
+    d["figures"]["check/pipe"] = fig(1.5e7)
+    row = target(d, "Checking bench at 75% of the bare loop")
+    assert row["met"] == "met" and "second core" not in row["why"]
+
+
+def test_no_hypervisor_named_without_one():
+    d = data()
+    assert "the hypervisor's scheduling" in target(d, "Two threads, bare loop")["why"]
+    del d["machine"]["hypervisor"]
+    why = target(d, "Two threads, bare loop")["why"]
+    assert "hypervisor" not in why and "under" not in why

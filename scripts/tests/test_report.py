@@ -1,7 +1,11 @@
 # SPDX-License-Identifier: Apache-2.0
 """scripts/report.py: the committed docs/hardware.md read back, the README
-summary made from it, and --check failing on a changed cell count."""
+summary made from it, --check failing on a changed cell count, the page
+rendered from its data (docs/hardware.json) and its words following the
+numbers, and polardot-accuracy's JSON read (recorded in scripts/tests/data/)."""
+import copy
 import csv
+import json
 import os
 import sys
 from types import SimpleNamespace
@@ -11,6 +15,8 @@ import pytest
 import report
 
 HARDWARE = os.path.join(report.ROOT, "docs", "hardware.md")
+HARDWARE_JSON = os.path.join(report.ROOT, "docs", "hardware.json")
+DATA = os.path.join(os.path.dirname(os.path.abspath(__file__)), "data")
 
 
 def committed():
@@ -23,7 +29,7 @@ def test_parse_report_reads_every_cost_row_and_formula():
     for cfg in ("kim_pipe", "kim_seq", "ikedo_pipe", "pts_pipe", "paper_pipe", "paper_fast", "fig2",
                 "pipe", "cart"):
         assert cfg in by and by[cfg]["hx8k_lut4"].isdigit()
-    for f in report.ORDER:
+    for f in report.manifest_formulas():
         assert acc[(f, "random")]["worst"] >= 2.0
     assert acc[("paper", "exhaustive")]["vectors"] == 2 ** 24
 
@@ -78,6 +84,127 @@ def test_check_ignores_fmax(tmp_path):
     by, _ = report.parse_report(committed())
     row = dict(by["pts_pipe"], fmax_hx8k_mhz="-", mres_s_hx8k="-")  # --no-pnr
     assert report.check(check_args(tmp_path, [row])) == 0
+
+
+def saved():
+    with open(HARDWARE_JSON) as f:
+        return json.load(f)
+
+
+def test_the_committed_page_is_its_json_rendered():
+    assert report.render_report(saved()) == committed()
+
+
+def test_render_from_writes_the_page(tmp_path):
+    out = tmp_path / "hardware.md"
+    sys.argv = ["report.py", "--render-from", HARDWARE_JSON, "--out", str(out)]
+    assert report.main() == 0
+    assert out.read_text() == committed()
+
+
+def with_cost(data, cfg, **cells):
+    d = copy.deepcopy(data)
+    for r in d["cost"]:
+        if r["config"] == cfg:
+            r.update({k: str(v) for k, v in cells.items()})
+    return d
+
+
+def bullets(data):
+    return "\n".join(report.conclusions(data))
+
+
+def test_the_verdicts_of_the_committed_run():
+    text = bullets(saved())
+    assert "**Where (7) wins: against (2) and (3).**" in text
+    assert "holds, by 2.0 to 2.6 times in LUTs, not by the 22 of" in text
+    assert "**Where it ties: (5).**" in text and "in opposite directions" in text
+    assert "so (7) uses less logic and more memory" in text
+    assert "the Cartesian form is the cheaper block" in text
+    assert "for a third of the throughput" in text
+    assert "(7) and (5) are the most accurate polar forms" in text
+    assert "(paper_fast) meets the 100 MHz target" in text
+    assert "the direction holds" in text
+
+
+def test_wins_and_the_claim_follow_the_luts():
+    d = with_cost(saved(), "kim_pipe", hx8k_lut4=700)
+    text = bullets(d)
+    assert "Where (7) wins" not in text and "(7) is not the cheapest" in text
+    assert "does not hold" in text  # (2) now takes fewer LUTs than (7)
+    d = with_cost(saved(), "ikedo_pipe", hx8k_lut4=1100)
+    assert "holds only narrowly, by 1.3 to 2.6 times" in bullets(d)
+
+
+def test_the_tie_follows_the_luts():
+    d = with_cost(saved(), "pts_seq", hx8k_lut4=720)
+    assert "both in favour of (5)" in bullets(d)
+    d = with_cost(with_cost(saved(), "pts_pipe", hx8k_lut4=1000), "pts_seq", hx8k_lut4=900)
+    text = bullets(d)
+    assert "Where it ties" not in text and "**Against (5).**" in text
+    assert "The paper's step from (5) to (7) saves logic here." in text
+
+
+def test_cartesian_one_prom_fast_block_and_multiplier_follow_their_numbers():
+    text = bullets(with_cost(saved(), "cart", up5k_lut4=400))
+    assert "the Cartesian form is the dearer block" in text
+    text = bullets(with_cost(saved(), "cart", hx8k_lut4=700))
+    assert "so (7) uses more logic and more memory" in text
+    text = bullets(with_cost(saved(), "fig2", mres_s_hx8k=31.0))
+    assert "for a half of the throughput" in text
+    assert "the pipelined blocks are the cheaper ones" in text
+    text = bullets(with_cost(saved(), "paper_fast", fmax_hx8k_mhz=95.1))
+    assert "(paper_fast) misses the 100 MHz target" in text
+    d = saved()
+    d["mult_vs_add"]["m12"]["gates"] = 40
+    assert "the direction does not hold here" in bullets(d)
+
+
+def test_accuracy_words_follow_the_sweeps():
+    d = saved()
+    for r in d["accuracy"]:
+        if r["formula"] == "pts" and r["mode"] == "random":
+            r["worst"] = 2.5
+    text = bullets(d)
+    assert "(7) is the most accurate polar form" in text
+    assert "but their accuracy differs in this run" in text
+
+
+def test_the_up5k_figure_is_the_range_of_the_table():
+    assert "the polar blocks' UP5K figure (39 to 43 MHz)" in committed()
+    d = saved()
+    for r in d["cost"]:
+        if r["config"] != "cart":
+            r["fmax_up5k_mhz"] = "42.10"
+    assert "the polar blocks' UP5K figure (about 42 MHz)" in report.render_report(d)
+
+
+def fake_accuracy(monkeypatch, name):
+    def run(cmd, **kw):
+        with open(os.path.join(DATA, name)) as src, open(cmd[cmd.index("--json") + 1], "w") as out:
+            out.write(src.read())
+        return ""
+    monkeypatch.setattr(report, "run", run)
+
+
+def test_formulas_and_accuracy_come_from_polardot_accuracy_json(monkeypatch):
+    fake_accuracy(monkeypatch, "formulas.json")
+    fl = report.formulas("build")
+    assert [f["equation"] for f in fl] == ["(1)", "(2)", "(3)", "(5)", "(7)"]
+    fake_accuracy(monkeypatch, "accuracy-pts-8-8.json")
+    rows, n = report.accuracy("build", True, ["pts"])
+    assert n == 1000000
+    assert rows[0] == {"formula": "pts", "mode": "exhaustive", "vectors": 2 ** 24, "worst": 2.0,
+                       "rms": rows[0]["rms"], "at": "0,0,0,0"}
+
+
+def test_a_malformed_accuracy_document_fails_the_report(monkeypatch, tmp_path):
+    (tmp_path / "bad.json").write_text('{"tool": "polardot-accuracy", "angle_w": 8, "cos_w": 8, '
+                                       '"sweeps": [{"formula": "pts", "mode": "random"}]}')
+    monkeypatch.setattr(sys.modules[__name__], "DATA", str(tmp_path))
+    fake_accuracy(monkeypatch, "bad.json")
+    with pytest.raises(report.tooljson.ToolOutputError, match="no 'at'"):
+        report.accuracy("build", True, ["pts"])
 
 
 if __name__ == "__main__":
