@@ -633,14 +633,14 @@ void check_figure(const JsonValue& f, const TextFigure& t, std::size_t reps) {
 
 }  // namespace
 
-TEST_CASE("polardot-bench --json: the figures of the text lines, with the golden fingerprint") {
+TEST_CASE("polardot-bench --json: the figures of the text lines, with the golden fingerprint", "[cli]") {
     TempDir t;
-    const std::string json = t.path("bench.json");
+    const std::string json = (t / "bench.json");
     const Run r =
         run(t,
             "--vectors 300 --trace-vectors 40 --reps 3 --seed 4 --only golden --only bare "
             "--only check --only vcd --trace-dir '" +
-                t.path("") + "' --json '" + json + "'",
+                (t / "") + "' --json '" + json + "'",
             "", POLARDOT_BENCH_EXE);
     INFO(r.out << r.err);
     REQUIRE(r.status == 0);
@@ -662,14 +662,14 @@ TEST_CASE("polardot-bench --json: the figures of the text lines, with the golden
     // vectors, computed here: 16 hex digits of the very value.
     const Widths w{12, 12};
     const GoldenModel golden(w);
-    sim::Fingerprint fp;
+    Fingerprint fp;
     for (const AngleVector& v : sim::random_vectors(w, 300, 4)) fp.add(golden.dot(v));
     CHECK(figs[0].at("name").text == "golden");
     CHECK(figs[0].at("fingerprint").text == json_hex(fp.value()));
     CHECK(figs[1].at("fingerprint").text == json_hex(fp.value()));  // bare/pipe: the same stream
 }
 
-TEST_CASE("polardot-bench --json: an unwritable path fails before any figure is timed") {
+TEST_CASE("polardot-bench --json: an unwritable path fails before any figure is timed", "[cli]") {
     TempDir t;
     const Run r = run(t, "--vectors 10 --reps 1 --only golden --json /nonexistent-dir/b.json", "",
                       POLARDOT_BENCH_EXE);
@@ -678,9 +678,9 @@ TEST_CASE("polardot-bench --json: an unwritable path fails before any figure is 
     CHECK(r.out.find("bench golden") == std::string::npos);
 }
 
-TEST_CASE("polardot-accuracy --json: every sweep, equal to the library's") {
+TEST_CASE("polardot-accuracy --json: every sweep, equal to the library's", "[cli]") {
     TempDir t;
-    const std::string json = t.path("acc.json");
+    const std::string json = (t / "acc.json");
     const Run r = run(t,
                       "--formula all --angle-w 6 --cos-w 8 --exhaustive --random 2000 --seed 3 "
                       "--threads 2 --json '" +
@@ -722,9 +722,9 @@ TEST_CASE("polardot-accuracy --json: every sweep, equal to the library's") {
     CHECK(std::count(r.out.begin(), r.out.end(), '\n') == static_cast<long>(sweeps.size()));
 }
 
-TEST_CASE("polardot-accuracy --list-formulas --json: the formulas' metadata from formulas.hpp") {
+TEST_CASE("polardot-accuracy --list-formulas --json: the formulas' metadata from formulas.hpp", "[cli]") {
     TempDir t;
-    const std::string json = t.path("formulas.json");
+    const std::string json = (t / "formulas.json");
     const Run r = run(t, "--list-formulas --json '" + json + "'", "", POLARDOT_ACCURACY_EXE);
     INFO(r.err);
     REQUIRE(r.status == 0);
@@ -758,11 +758,11 @@ TEST_CASE("polardot-accuracy --list-formulas --json: the formulas' metadata from
               .status == 2);
 }
 
-TEST_CASE("polardot-sim, polardot-sim-sc --summary-json: the summary's figures") {
+TEST_CASE("polardot-sim, polardot-sim-sc --summary-json: the summary's figures", "[cli]") {
     TempDir t;
     for (const char* exe : {POLARDOT_SIM_EXE, POLARDOT_SIM_SC_EXE}) {
         CAPTURE(exe);
-        const std::string json = t.path("summary.json");
+        const std::string json = (t / "summary.json");
         const Run r =
             run(t, "--design pipe --random 500 --seed 2 --summary-json '" + json + "'", "", exe);
         INFO(r.err);
@@ -797,7 +797,7 @@ TEST_CASE("polardot-sim, polardot-sim-sc --summary-json: the summary's figures")
     CHECK(bad.err.find("PASS") == std::string::npos);
 }
 
-TEST_CASE("tb JsonReader: malformed documents are errors") {
+TEST_CASE("tb JsonReader: malformed documents are errors", "[cli]") {
     CHECK(JsonReader::parse(R"({"a": [1, -2.5e3, true, null, "x\"y"]})").at("a").items.size() == 5);
     for (const char* bad : {"", "{", R"({"a": 1,})", R"({"a" 1})", "[1 2]", "01", "1.", "nan",
                             R"({"a": 1, "a": 2})", "{} x", R"(["tab	inside"])"}) {
