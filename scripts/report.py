@@ -41,7 +41,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import blocks  # noqa: E402  (scripts/blocks.py: rtl/blocks.json)
 import pages  # noqa: E402  (scripts/pages.py: the templates)
 import tooljson  # noqa: E402  (scripts/tooljson.py: the tools' JSON)
-from docs import write_atomic  # noqa: E402  (scripts/docs.py: temporary, fsync, rename)
+from pages import write_atomic  # noqa: E402  (scripts/pages.py: temporary, fsync, rename)
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 RTL = os.path.join(ROOT, "rtl")
