@@ -52,10 +52,13 @@ set(POLARDOT_RTL_COMMON
     ${POLARDOT_RTL_DIR}/polardot_pipereg.v
     ${POLARDOT_RTL_DIR}/polardot_mul.v
     ${POLARDOT_RTL_DIR}/polardot_combine.v)
-# The shell and arithmetic of the cost study's blocks (docs/hardware.md).
-set(POLARDOT_RTL_STUDY
-    ${POLARDOT_RTL_DIR}/polardot_lookups.v
+# The shell of polardot_pipe and polardot_polar (polardot_cart uses its
+# output side, polardot_outstage).
+set(POLARDOT_RTL_SHELL
     ${POLARDOT_RTL_DIR}/polardot_outstage.v
+    ${POLARDOT_RTL_DIR}/polardot_shell.v)
+# The arithmetic of the cost study's blocks (docs/hardware.md).
+set(POLARDOT_RTL_STUDY
     ${POLARDOT_RTL_DIR}/polardot_combine_kim.v
     ${POLARDOT_RTL_DIR}/polardot_combine_ikedo.v
     ${POLARDOT_RTL_DIR}/polardot_combine_pts.v
@@ -75,7 +78,6 @@ add_library(polardot_golden STATIC
     golden/src/prom_hex.cpp
     golden/src/output_file.cpp
     golden/src/fig2_cycle_model.cpp
-    golden/src/pipe_cycle_model.cpp
     golden/src/accuracy.cpp
     golden/src/formulas.cpp
     golden/src/study_cycle_model.cpp)
@@ -157,8 +159,12 @@ function(polardot_verilate target top tag angle_w cos_w trace_option)
   if(NOT POLARDOT_TRACE)
     set(trace_option "")
   endif()
+  set(shell "")
+  if(top STREQUAL "polardot_pipe")
+    set(shell ${POLARDOT_RTL_SHELL})
+  endif()
   verilate(${target}
-    SOURCES ${POLARDOT_RTL_COMMON} ${POLARDOT_RTL_DIR}/${top}.v
+    SOURCES ${POLARDOT_RTL_COMMON} ${shell} ${POLARDOT_RTL_DIR}/${top}.v
     TOP_MODULE ${top}
     PREFIX V${tag}
     OPT_FAST ${POLARDOT_VERILATED_SAN_WAIVER} OPT_SLOW ${POLARDOT_VERILATED_SAN_WAIVER}
@@ -192,7 +198,7 @@ add_library(polardot_study_models STATIC)
 function(polardot_verilate_study tag top angle_w cos_w)
   set(extra "")
   if(top STREQUAL "polardot_paper_fast")
-    set(extra ${POLARDOT_RTL_DIR}/polardot_paper.v)
+    set(extra ${POLARDOT_RTL_DIR}/polardot_polar.v)
   endif()
   if(top STREQUAL "polardot_cart")
     set(widths -GCOS_W=${cos_w})
@@ -201,15 +207,22 @@ function(polardot_verilate_study tag top angle_w cos_w)
         "-GPROM_FILE=\"${POLARDOT_PROM_DIR}/polardot_cos_a${angle_w}_c${cos_w}.hex\"")
   endif()
   verilate(polardot_study_models
-    SOURCES ${POLARDOT_RTL_COMMON} ${POLARDOT_RTL_STUDY} ${extra} ${POLARDOT_RTL_DIR}/${top}.v
+    SOURCES ${POLARDOT_RTL_COMMON} ${POLARDOT_RTL_SHELL} ${POLARDOT_RTL_STUDY} ${extra}
+            ${POLARDOT_RTL_DIR}/${top}.v
     TOP_MODULE ${top}
     PREFIX V${tag}
     VERILATOR_ARGS -O3 --x-assign fast ${widths} ${ARGN})
 endfunction()
+# polardot_polar's FORMULA: the paper's equation number of each formula.
+set(POLARDOT_FORMULA_kim 2)
+set(POLARDOT_FORMULA_ikedo 3)
+set(POLARDOT_FORMULA_pts 5)
+set(POLARDOT_FORMULA_paper 7)
 foreach(formula IN ITEMS kim ikedo pts paper)
-  polardot_verilate_study(study_${formula}_pipe_a12_c12 polardot_${formula} 12 12 -GONE_PROM=0)
-  polardot_verilate_study(study_${formula}_seq_a12_c12 polardot_${formula} 12 12 -GONE_PROM=1)
-  polardot_verilate_study(study_${formula}_pipe_a8_c8 polardot_${formula} 8 8 -GONE_PROM=0)
+  set(eq -GFORMULA=${POLARDOT_FORMULA_${formula}})
+  polardot_verilate_study(study_${formula}_pipe_a12_c12 polardot_polar 12 12 ${eq} -GONE_PROM=0)
+  polardot_verilate_study(study_${formula}_seq_a12_c12 polardot_polar 12 12 ${eq} -GONE_PROM=1)
+  polardot_verilate_study(study_${formula}_pipe_a8_c8 polardot_polar 8 8 ${eq} -GONE_PROM=0)
 endforeach()
 polardot_verilate_study(study_paper_fast_a12_c12 polardot_paper_fast 12 12)
 polardot_verilate_study(study_paper_fast_a8_c8 polardot_paper_fast 8 8)
@@ -253,7 +266,7 @@ function(polardot_bench_variant name vargs cxxflags)
   separate_arguments(vlist UNIX_COMMAND "${vargs}")
   separate_arguments(clist UNIX_COMMAND "${cxxflags}")
   verilate(${exe}
-    SOURCES ${POLARDOT_RTL_COMMON} ${POLARDOT_RTL_DIR}/polardot_pipe.v
+    SOURCES ${POLARDOT_RTL_COMMON} ${POLARDOT_RTL_SHELL} ${POLARDOT_RTL_DIR}/polardot_pipe.v
     TOP_MODULE polardot_pipe
     PREFIX Vbench_${cname}
     OPT_FAST ${clist} OPT_SLOW ${clist} OPT_GLOBAL ${clist}

@@ -24,7 +24,7 @@ run() {  # design witness
   local log="$out/${design}_witness${witness}.log"
   yosys -q -l "$log" -p "
     read_verilog -formal $root/formal/polardot_rom_free.v
-    read_verilog -defer $rtl/polardot_check.v $rtl/polardot_cos.v $rtl/polardot_pipereg.v $rtl/polardot_mul.v $rtl/polardot_combine.v $rtl/polardot_fig2.v $rtl/polardot_pipe.v
+    read_verilog -defer $rtl/polardot_check.v $rtl/polardot_cos.v $rtl/polardot_pipereg.v $rtl/polardot_mul.v $rtl/polardot_combine.v $rtl/polardot_outstage.v $rtl/polardot_shell.v $rtl/polardot_fig2.v $rtl/polardot_pipe.v
     read_verilog -defer -formal -sv $root/formal/formal_handshake.sv
     chparam -set DESIGN $d -set WITNESS $witness -set PROM_FILE \"(free: polardot_rom_free.v)\" formal_handshake
     hierarchy -top formal_handshake

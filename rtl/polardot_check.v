@@ -19,6 +19,18 @@
 //              and set PROM_FILE before hierarchy: without -defer, Yosys
 //              elaborates each block at its default PROM_FILE = "".
 //
+// FORMULA is a set, not a range: 2, 3, 5 or 7 (polardot_polar); and STAGES
+// above 0 and MUL_CHUNKS above its default 2 need formula (7) (the others'
+// arithmetic has no register stage):
+//
+//   with Verilator and Icarus: ... polardot_polar: FORMULA = 4 is not a
+//              polar formula of the study: 2, 3, 5 or 7 (rtl/polardot_check.v)
+//              ... polardot_polar: STAGES = 1 needs FORMULA 7; FORMULA = 2
+//              has no register stage, STAGES at most 0 (rtl/polardot_check.v)
+//   with Yosys: ERROR: polardot: FORMULA is not a polar formula of the
+//              study: 2, 3, 5 or 7 (rtl/polardot_check.v), and
+//              ERROR: polardot: STAGES above 0 needs FORMULA 7 (rtl/polardot_check.v)
+//
 // ANGLE_W and COS_W are the golden model's Widths::kMinAngleW..kMaxAngleW
 // and kMinCosW..kMaxCosW (golden/include/polardot/widths.hpp); the test
 // "elab: the RTL's ranges are the golden model's" reads both files.
@@ -26,22 +38,24 @@
 // Parameters (a module passes the ones it has; the others keep their
 // in-range defaults)
 //   MODULE      name of the instantiating module, for the messages
+//   FORMULA     the equation of polardot_polar            2, 3, 5 or 7
 //   ANGLE_W     angle code width                          [3, 24]
 //   COS_W       PROM word width                           [2, 28]
-//   STAGES      register stages in the arithmetic         [0, 3]
-//   MUL_CHUNKS  slices of MUL1 (polardot_combine)         [1, 4]
+//   STAGES      register stages in the arithmetic         [0, 3]; > 0 with FORMULA 7 only
+//   MUL_CHUNKS  slices of MUL1 (polardot_combine)         [1, 4]; > 2 with FORMULA 7 only
 //   CHUNKS      slices of polardot_mul                    [1, 4]
 //   ONE_PROM    0 or 1
-//   LOOKUPS     cosine reads per result (polardot_lookups) [2, 5]
+//   LOOKUPS     cosine reads per result (polardot_shell)  [2, 5]
 //   PROM_FILE   table file name: must not be empty ("(none)": no table)
 //   PROM_NAME   the module's name for PROM_FILE, for the message
 //   WIDTH       a register or word width                   [1, 128]
 //   ADDR_W      ROM address width                         [ANGLE_W range - 2]
 //   A_W, B_W    multiplier operand widths                 [COS_W range + 2]
-//   IN_W        input word width (polardot_lookups)       [1, 4 x largest ANGLE_W]
+//   IN_W        input word width (polardot_shell)         [1, 4 x largest ANGLE_W]
 //   ENABLE, REG 0 or 1
 module polardot_check #(
     parameter         MODULE     = "polardot",
+    parameter integer FORMULA    = 7,
     parameter integer ANGLE_W    = 12,
     parameter integer COS_W      = 12,
     parameter integer STAGES     = 0,
@@ -81,6 +95,8 @@ module polardot_check #(
   localparam integer InWMax = 4 * AngleWMax;
   localparam integer FlagMin = 0;
   localparam integer FlagMax = 1;
+  localparam integer StagedFormula = 7;  // the one formula with register stages, (7)
+  localparam integer MulChunksDefault = 2;  // polardot_polar's and polardot_combine's
 
   // ---------------------------------------------------------------- reports
   // POLARDOT_BAD(name, value, min, max, text): the report of one parameter
@@ -132,6 +148,43 @@ module polardot_check #(
     `POLARDOT_RANGE(g_reg, "REG", REG, FlagMin, FlagMax,
                     "polardot: REG is outside its supported range (rtl/polardot_check.v)")
 
+    // FORMULA: one of the polar formulas of the study (polardot_polar).
+    if (FORMULA != 2 && FORMULA != 3 && FORMULA != 5 && FORMULA != 7) begin : g_formula
+`ifdef SYNTHESIS
+      $error("polardot: FORMULA is not a polar formula of the study: 2, 3, 5 or 7 (rtl/polardot_check.v)");
+`elsif VERILATOR
+      $error("%0s: FORMULA = %0d is not a polar formula of the study: 2, 3, 5 or 7 (rtl/polardot_check.v)",
+             MODULE, FORMULA);
+`else
+      initial
+        $fatal(1, "%0s: FORMULA = %0d is not a polar formula of the study: 2, 3, 5 or 7 (rtl/polardot_check.v)",
+               MODULE, FORMULA);
+`endif
+    end
+
+    // Register stages, and MUL1's slices with them, are (7)'s alone: the
+    // arithmetic of (2), (3) and (5) has none to place.
+`define POLARDOT_STAGED(blk, p_name, p_value, p_most, p_text) \
+    if (FORMULA != StagedFormula && (p_value) > (p_most)) begin : blk \
+      `POLARDOT_RULE(p_name, p_value, p_most, p_text) \
+    end
+`ifdef SYNTHESIS
+`define POLARDOT_RULE(p_name, p_value, p_most, p_text) \
+      $error(p_text);
+`elsif VERILATOR
+`define POLARDOT_RULE(p_name, p_value, p_most, p_text) \
+      $error("%0s: %0s = %0d needs FORMULA 7; FORMULA = %0d has no register stage, %0s at most %0d (rtl/polardot_check.v)", \
+             MODULE, p_name, p_value, FORMULA, p_name, p_most);
+`else
+`define POLARDOT_RULE(p_name, p_value, p_most, p_text) \
+      initial $fatal(1, "%0s: %0s = %0d needs FORMULA 7; FORMULA = %0d has no register stage, %0s at most %0d (rtl/polardot_check.v)", \
+                     MODULE, p_name, p_value, FORMULA, p_name, p_most);
+`endif
+    `POLARDOT_STAGED(g_stages_formula, "STAGES", STAGES, StagesMin,
+                     "polardot: STAGES above 0 needs FORMULA 7 (rtl/polardot_check.v)")
+    `POLARDOT_STAGED(g_mul_chunks_formula, "MUL_CHUNKS", MUL_CHUNKS, MulChunksDefault,
+                     "polardot: MUL_CHUNKS above 2 needs FORMULA 7 (rtl/polardot_check.v)")
+
     // An empty table name: the PROM would hold X (simulation) or nothing
     // (synthesis), and the block would deliver X or 0 as results.
     if (PROM_FILE == "") begin : g_prom_file
@@ -148,6 +201,8 @@ module polardot_check #(
     end
   endgenerate
 
+`undef POLARDOT_RULE
+`undef POLARDOT_STAGED
 `undef POLARDOT_RANGE
 `undef POLARDOT_BAD
 

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 `default_nettype none
-// polardot_outstage: the back half every formula block of the cost study
-// shares: the valid bits of the arithmetic's register stages, and the
-// output register with its valid/ready handshake.
+// polardot_outstage: the output side of polardot_shell (so of every block
+// built on it) and of polardot_cart: the valid bits of the arithmetic's
+// register stages, and the output register with its valid/ready handshake.
 //
 //   operands (valid_i) --> [stage 1] --> ... --> [stage STAGES] --> dot_q --> dot_o
 //                          stage_en_o[0]         stage_en_o[STAGES-1]

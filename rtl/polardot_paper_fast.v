@@ -1,16 +1,16 @@
 // SPDX-License-Identifier: Apache-2.0
 `default_nettype none
 // polardot_paper_fast: formula (7) at one result per clock, pipelined to run
-// at 100 MHz or more on an iCE40 HX8K (docs/hardware.md): polardot_paper with
-// three PROM1 copies and STAGES register stages in the arithmetic, MUL1 cut
-// in MUL_CHUNKS slices.  This file is the one place the fast configuration
+// at 100 MHz or more on an iCE40 HX8K (docs/hardware.md): polardot_polar at
+// FORMULA = 7 with three PROM1 copies and STAGES register stages in the
+// arithmetic, MUL1 cut in MUL_CHUNKS slices.  This file is the one place the fast configuration
 // is chosen; the tests, the cost study and the report all build this top.
 //
 // Latency 4 + STAGES clocks; same ports, handshakes and results as
 // polardot_pipe.
 //
 // Parameters
-//   ANGLE_W, COS_W, PROM_FILE   as polardot_paper
+//   ANGLE_W, COS_W, PROM_FILE   as polardot_polar
 //
 // Ports: as polardot_fig2.
 module polardot_paper_fast #(
@@ -42,14 +42,15 @@ module polardot_paper_fast #(
   localparam integer STAGES = 2;  // register stages in the arithmetic
   localparam integer MUL_CHUNKS = 4;  // slices of MUL1
 
-  polardot_paper #(
+  polardot_polar #(
+      .FORMULA   (7),
       .ANGLE_W   (ANGLE_W),
       .COS_W     (COS_W),
       .ONE_PROM  (0),
       .STAGES    (STAGES),
       .MUL_CHUNKS(MUL_CHUNKS),
       .PROM_FILE (PROM_FILE)
-  ) u_paper (
+  ) u_polar (
       .clk_i      (clk_i),
       .rst_ni     (rst_ni),
       .in_valid_i (in_valid_i),

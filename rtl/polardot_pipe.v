@@ -8,11 +8,22 @@
 // arithmetic is the same shared polardot_combine, so the results are bit
 // for bit those of polardot_fig2.
 //
-//  stage 1            stage 2                stage 3            stage 4
-//  RG1..RG4 --SUM1--> u_prom1_g2 (read) ---> RG5 = G2 --+
-//           --SUM2--> u_prom1_g1 (read) ---> RG6 = G1 --+-> u_combine --> dot_q
-//           --SUM3--> u_prom1_c  (read) ---> RG7 = C  --+   SUM4..SUM6
-//  valid_q[1]         valid_q[2]             valid_q[3]          out_valid_q
+//  stage 1            stage 2                          stage 3            stage 4
+//  RG1..RG4 --SUM1--> g_prom1[0].u_prom1 (read) ---> RG5 = G2 --+
+//           --SUM2--> g_prom1[1].u_prom1 (read) ---> RG6 = G1 --+-> u_combine --> dot_q
+//           --SUM3--> g_prom1[2].u_prom1 (read) ---> RG7 = C  --+   SUM4..SUM6
+//  valid_q[1]         valid_q[2]                       valid_q[3]         out_valid_q
+//
+// The registers, the PROM1 copies and the handshakes are the shell every
+// block on Fig. 2's lookups shares, polardot_shell (u_shell, with three
+// lookups, three PROM1 copies and no arithmetic stage): RG1..RG4 are its
+// held_q, RG5..RG7 its cos_q, the PROM1 copies its
+// g_copies.g_prom1[0..2].u_prom1, the valid bits its g_copies.valid_q and
+// dot_q, out_valid_q its u_out.dot_q, u_out.out_valid_q.  This block names
+// SUM1..SUM3 and the arithmetic (u_combine); rg1_q..rg7_q and dot_q here are
+// wires that view the shell's registers, so a waveform shows the paper's
+// names at this scope.  It is polardot_polar at FORMULA = 7, ONE_PROM = 0,
+// STAGES = 0 with these names.
 //
 // Latency: a vector taken in clock 0 loads RG1..RG4 on E0, is read on E1,
 // lands in RG5..RG7 on E2 and in dot_q on E3: dot_o is valid in clock 4.
@@ -61,124 +72,71 @@ module polardot_pipe #(
       .PROM_FILE(PROM_FILE)
   ) u_check ();
 
-  reg [3:1] valid_q;  // stage 1: RG1..RG4, stage 2: PROM reads, stage 3: RG5..RG7
-  reg       out_valid_q;
-
-  // A stage loads when the next one is empty or loads too.
-  wire      en4 = !out_valid_q || out_ready_i;  // dot_q
-  wire      en3 = !valid_q[3] || en4;  // RG5..RG7
-  wire      en2 = !valid_q[2] || en3;  // PROM1 copies
-  wire      en1 = !valid_q[1] || en2;  // RG1..RG4
-
-  assign in_ready_o = rst_ni && en1;  // low in reset: nothing is taken then
+  localparam integer CW = COS_W + 1;  // one cosine: COS_W+1 bits signed, x 2^-COS_W
 
   // ---------------------------------------------------------------- stage 1
-  reg [ANGLE_W-1:0] rg1_q, rg2_q, rg3_q, rg4_q;  // aN, bN, aL, bL codes
-  always @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) begin
-      rg1_q <= {ANGLE_W{1'b0}};
-      rg2_q <= {ANGLE_W{1'b0}};
-      rg3_q <= {ANGLE_W{1'b0}};
-      rg4_q <= {ANGLE_W{1'b0}};
-    end else if (en1 && in_valid_i) begin
-      rg1_q <= alpha_n_i;
-      rg2_q <= beta_n_i;
-      rg3_q <= alpha_l_i;
-      rg4_q <= beta_l_i;
-    end
-  end
+  // RG1..RG4 are the shell's input register, u_shell.held_q; these wires
+  // view its four fields.
+  wire [4*ANGLE_W-1:0] held;  // {aN, bN, aL, bL}: u_shell.held_q
+  wire [  ANGLE_W-1:0] rg1_q = held[3*ANGLE_W+:ANGLE_W];  // views u_shell.held_q: RG1 = aN
+  wire [  ANGLE_W-1:0] rg2_q = held[2*ANGLE_W+:ANGLE_W];  // views u_shell.held_q: RG2 = bN
+  wire [  ANGLE_W-1:0] rg3_q = held[1*ANGLE_W+:ANGLE_W];  // views u_shell.held_q: RG3 = aL
+  wire [  ANGLE_W-1:0] rg4_q = held[0*ANGLE_W+:ANGLE_W];  // views u_shell.held_q: RG4 = bL
 
   wire [ANGLE_W-1:0] sum1 = rg1_q + rg3_q;  // ANGLE_W bits, mod 2^ANGLE_W: aN + aL
   wire [ANGLE_W-1:0] sum2 = rg1_q - rg3_q;  // ANGLE_W bits, mod 2^ANGLE_W: aN - aL
   wire [ANGLE_W-1:0] sum3 = rg2_q - rg4_q;  // ANGLE_W bits, mod 2^ANGLE_W: bN - bL
 
-  // ---------------------------------------------------------------- stage 2
-  wire signed [COS_W:0] cos_g2, cos_g1, cos_c;  // COS_W+1 bits signed, x 2^-COS_W
-
-  polardot_cos #(
-      .ANGLE_W  (ANGLE_W),
-      .COS_W    (COS_W),
-      .PROM_FILE(PROM_FILE)
-  ) u_prom1_g2 (
-      .clk_i  (clk_i),
-      .en_i   (en2),
-      .angle_i(sum1),
-      .cos_o  (cos_g2)
-  );
-
-  polardot_cos #(
-      .ANGLE_W  (ANGLE_W),
-      .COS_W    (COS_W),
-      .PROM_FILE(PROM_FILE)
-  ) u_prom1_g1 (
-      .clk_i  (clk_i),
-      .en_i   (en2),
-      .angle_i(sum2),
-      .cos_o  (cos_g1)
-  );
-
-  polardot_cos #(
-      .ANGLE_W  (ANGLE_W),
-      .COS_W    (COS_W),
-      .PROM_FILE(PROM_FILE)
-  ) u_prom1_c (
-      .clk_i  (clk_i),
-      .en_i   (en2),
-      .angle_i(sum3),
-      .cos_o  (cos_c)
-  );
-
-  // ---------------------------------------------------------------- stage 3
-  reg signed [COS_W:0] rg5_q, rg6_q, rg7_q;  // COS_W+1 bits signed, x 2^-COS_W: G2, G1, C
-  always @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) begin
-      rg5_q <= {(COS_W + 1) {1'b0}};
-      rg6_q <= {(COS_W + 1) {1'b0}};
-      rg7_q <= {(COS_W + 1) {1'b0}};
-    end else if (en3 && valid_q[2]) begin
-      rg5_q <= cos_g2;
-      rg6_q <= cos_g1;
-      rg7_q <= cos_c;
-    end
-  end
+  // ------------------------------------------------------- stages 2 and 3
+  // The shell reads SUM1, SUM2, SUM3 in its PROM1 copies
+  // u_shell.g_copies.g_prom1[0..2].u_prom1 (for G2, G1, C) and holds the
+  // cosines in u_shell.cos_q; these wires view its three fields.
+  wire [3*CW-1:0] cos;  // {C, G1, G2}: u_shell.cos_q
+  wire signed [COS_W:0] rg5_q = cos[0*CW+:CW];  // views u_shell.cos_q: RG5 = G2, COS_W+1 bits, x 2^-COS_W
+  wire signed [COS_W:0] rg6_q = cos[1*CW+:CW];  // views u_shell.cos_q: RG6 = G1, COS_W+1 bits, x 2^-COS_W
+  wire signed [COS_W:0] rg7_q = cos[2*CW+:CW];  // views u_shell.cos_q: RG7 = C, COS_W+1 bits, x 2^-COS_W
 
   // ---------------------------------------------------------------- stage 4
+  wire                    stage_en;  // STAGES = 0: the arithmetic has no stage
   wire signed [COS_W+1:0] sum6_dot;  // COS_W+2 bits signed, x 2^-COS_W
   polardot_combine #(
       .COS_W(COS_W)
   ) u_combine (
       .clk_i(clk_i),
-      .en_i (1'b0),
+      .en_i (stage_en),
       .g1_i (rg6_q),
       .g2_i (rg5_q),
       .c_i  (rg7_q),
       .dot_o(sum6_dot)
   );
 
-  reg signed [COS_W+1:0] dot_q;  // COS_W+2 bits signed, x 2^-COS_W
-  always @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) begin
-      dot_q <= {(COS_W + 2) {1'b0}};
-    end else if (en4 && valid_q[3]) begin
-      dot_q <= sum6_dot;
-    end
-  end
+  wire signed [COS_W+1:0] dot_q;  // views u_shell.u_out.dot_q, COS_W+2 bits signed, x 2^-COS_W
+  assign dot_o = dot_q;
 
-  // ---------------------------------------------------------------- valid bits
-  always @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) begin
-      valid_q     <= 3'b000;
-      out_valid_q <= 1'b0;
-    end else begin
-      if (en1) valid_q[1] <= in_valid_i;
-      if (en2) valid_q[2] <= valid_q[1];
-      if (en3) valid_q[3] <= valid_q[2];
-      if (en4) out_valid_q <= valid_q[3];
-    end
-  end
-
-  assign out_valid_o = out_valid_q;
-  assign dot_o       = dot_q;
+  // ---------------------------------------------------------------- the shell
+  polardot_shell #(
+      .ANGLE_W  (ANGLE_W),
+      .COS_W    (COS_W),
+      .IN_W     (4 * ANGLE_W),
+      .LOOKUPS  (3),
+      .ONE_PROM (0),
+      .STAGES   (0),
+      .PROM_FILE(PROM_FILE)
+  ) u_shell (
+      .clk_i      (clk_i),
+      .rst_ni     (rst_ni),
+      .in_valid_i (in_valid_i),
+      .in_ready_o (in_ready_o),
+      .in_data_i  ({alpha_n_i, beta_n_i, alpha_l_i, beta_l_i}),
+      .held_o     (held),
+      .addr_i     ({sum3, sum2, sum1}),
+      .cos_o      (cos),
+      .stage_en_o (stage_en),
+      .result_i   (sum6_dot),
+      .out_valid_o(out_valid_o),
+      .out_ready_i(out_ready_i),
+      .dot_o      (dot_q)
+  );
 
 endmodule
 `default_nettype wire

@@ -43,10 +43,9 @@ RTL = os.path.join(ROOT, "rtl")
 VERIFY_RECORD = os.path.join(ROOT, "docs", "verify-exhaustive.json")
 # The RTL files tb_polardot.v instantiates (as tb/test_icarus.cpp compiles them).
 ICARUS_RTL = ["polardot_check", "polardot_rom", "polardot_cos", "polardot_pipereg", "polardot_mul",
-              "polardot_combine", "polardot_fig2", "polardot_pipe", "polardot_lookups",
-              "polardot_outstage", "polardot_combine_kim", "polardot_combine_ikedo",
-              "polardot_combine_pts", "polardot_kim", "polardot_ikedo", "polardot_pts",
-              "polardot_paper", "polardot_paper_fast"]
+              "polardot_combine", "polardot_fig2", "polardot_pipe", "polardot_outstage",
+              "polardot_shell", "polardot_combine_kim", "polardot_combine_ikedo",
+              "polardot_combine_pts", "polardot_polar", "polardot_paper_fast"]
 FIGURE = re.compile(r"bench (\S+) +results +(\d+) +median +(\S+)/s +min +(\S+)/s +max +(\S+)/s"
                     r" +reps +(\d+) +(PASS|FAIL) +fingerprint +([0-9a-f]+)")
 

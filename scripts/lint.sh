@@ -7,9 +7,11 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 rtl="$root/rtl"
 common=("$rtl/polardot_check.v" "$rtl/polardot_rom.v" "$rtl/polardot_cos.v" "$rtl/polardot_pipereg.v" "$rtl/polardot_mul.v"
         "$rtl/polardot_combine.v")
-# The cost study's shell and arithmetic (docs/hardware.md).
-study=("$rtl/polardot_lookups.v" "$rtl/polardot_outstage.v" "$rtl/polardot_combine_kim.v"
-       "$rtl/polardot_combine_ikedo.v" "$rtl/polardot_combine_pts.v" "$rtl/polardot_combine_cart.v")
+# The shell of polardot_pipe and polardot_polar (its output side is polardot_cart's too).
+shell=("$rtl/polardot_outstage.v" "$rtl/polardot_shell.v")
+# The cost study's arithmetic (docs/hardware.md).
+study=("$rtl/polardot_combine_kim.v" "$rtl/polardot_combine_ikedo.v" "$rtl/polardot_combine_pts.v"
+       "$rtl/polardot_combine_cart.v")
 status=0
 lint() {
   local what="$1"; shift
@@ -26,7 +28,7 @@ for set in 12:12 8:8 10:14; do
   params=(-GANGLE_W="$a" -GCOS_W="$c")
   lint "polardot_fig2    ANGLE_W=$a COS_W=$c" "${common[@]}" "$rtl/polardot_fig2.v" \
        --top-module polardot_fig2 "${params[@]}" -GPROM_FILE="\"$prom\""
-  lint "polardot_pipe    ANGLE_W=$a COS_W=$c" "${common[@]}" "$rtl/polardot_pipe.v" \
+  lint "polardot_pipe    ANGLE_W=$a COS_W=$c" "${common[@]}" "${shell[@]}" "$rtl/polardot_pipe.v" \
        --top-module polardot_pipe "${params[@]}" -GPROM_FILE="\"$prom\""
   lint "polardot_cos     ANGLE_W=$a COS_W=$c" "${common[@]}" --top-module polardot_cos \
        "${params[@]}" -GPROM_FILE="\"$prom\""
@@ -37,15 +39,16 @@ for set in 12:12 8:8 10:14; do
            --top-module polardot_combine -GCOS_W="$c" -GSTAGES=$stages -GMUL_CHUNKS=$chunks
     done
   done
-  for top in polardot_kim polardot_ikedo polardot_pts polardot_paper; do
+  for formula in 2 3 5 7; do
     for one in 0 1; do
-      lint "$top ONE_PROM=$one ANGLE_W=$a COS_W=$c" "${common[@]}" "${study[@]}" "$rtl/$top.v" \
-           --top-module $top "${params[@]}" -GONE_PROM=$one -GPROM_FILE="\"$prom\""
+      lint "polardot_polar FORMULA=$formula ONE_PROM=$one ANGLE_W=$a COS_W=$c" "${common[@]}" \
+           "${shell[@]}" "${study[@]}" "$rtl/polardot_polar.v" --top-module polardot_polar \
+           "${params[@]}" -GFORMULA=$formula -GONE_PROM=$one -GPROM_FILE="\"$prom\""
     done
   done
-  lint "polardot_paper_fast ANGLE_W=$a COS_W=$c" "${common[@]}" "${study[@]}" \
-       "$rtl/polardot_paper.v" "$rtl/polardot_paper_fast.v" --top-module polardot_paper_fast "${params[@]}" -GPROM_FILE="\"$prom\""
-  lint "polardot_cart COS_W=$c" "${common[@]}" "${study[@]}" "$rtl/polardot_cart.v" \
+  lint "polardot_paper_fast ANGLE_W=$a COS_W=$c" "${common[@]}" "${shell[@]}" "${study[@]}" \
+       "$rtl/polardot_polar.v" "$rtl/polardot_paper_fast.v" --top-module polardot_paper_fast "${params[@]}" -GPROM_FILE="\"$prom\""
+  lint "polardot_cart COS_W=$c" "${common[@]}" "${shell[@]}" "${study[@]}" "$rtl/polardot_cart.v" \
        --top-module polardot_cart -GCOS_W="$c"
 done
 lint "polardot_rom" "$rtl/polardot_check.v" "$rtl/polardot_rom.v" --top-module polardot_rom \

@@ -48,7 +48,7 @@ FORMULAS = {
 ORDER = ["cart", "kim", "ikedo", "pts", "paper"]
 
 COMMON = ["polardot_check.v", "polardot_rom.v", "polardot_cos.v", "polardot_pipereg.v", "polardot_mul.v",
-          "polardot_combine.v", "polardot_lookups.v", "polardot_outstage.v",
+          "polardot_combine.v", "polardot_outstage.v", "polardot_shell.v",
           "polardot_combine_kim.v", "polardot_combine_ikedo.v", "polardot_combine_pts.v",
           "polardot_combine_cart.v"]
 
@@ -114,8 +114,10 @@ def rtl_operations():
     ops = {}
     cos_unit = yosys_cells(files, "polardot_cos", {"PROM_FILE": f'"{prom}"'})
     for f in ORDER:
-        top = "polardot_" + f
-        params = {"COS_W": 12} if f == "cart" else {"ONE_PROM": 0, "PROM_FILE": f'"{prom}"'}
+        # The polar formulas are polardot_polar at FORMULA = the equation number.
+        top = "polardot_cart" if f == "cart" else "polardot_polar"
+        params = ({"COS_W": 12} if f == "cart" else
+                  {"FORMULA": FORMULAS[f][0].strip("()"), "ONE_PROM": 0, "PROM_FILE": f'"{prom}"'})
         cells = yosys_cells(files + [os.path.join(RTL, top + ".v")], top, params)
         k = FORMULAS[f][2]
         def count(names, c=cells):
@@ -253,8 +255,9 @@ def write_report(args):
              "of the Fig. 2 block (dot_o, COS_W + 2 bits, x 2^-COS_W), the PROM1 table of "
              "[formats.md](formats.md) (its PROM1 section), exact integer arithmetic and one "
              "final rounding (round half up). "
-             "The polar blocks share one shell (rtl/polardot_lookups.v: input register, "
-             "cosine reads, cosine registers; rtl/polardot_outstage.v: output register); "
+             "The polar blocks are one module, rtl/polardot_polar.v, at FORMULA = the "
+             "equation number, in the shell they share with `pipe` (rtl/polardot_shell.v: "
+             "input register, cosine reads, cosine registers, output register); "
              "only the angles looked up and the arithmetic differ.  `_pipe` has one PROM1 copy "
              "per lookup and takes a vector every clock; `_seq` reads one PROM1 once per "
              "lookup (clocks per result = lookups), the paper's trade-off applied to every "
@@ -478,7 +481,7 @@ def conclusions(by, acc, mva):
 
 
 def fast_sweep(sweep_dir):
-    """Fmax of polardot_paper over STAGES and MUL_CHUNKS (cost.sh --sweep)."""
+    """Fmax of polardot_polar at FORMULA 7 over STAGES and MUL_CHUNKS (cost.sh --sweep)."""
     path = os.path.join(sweep_dir, "cost.tsv")
     if not os.path.exists(path):
         return None
@@ -540,8 +543,8 @@ def parse_report(text):
     return by, acc
 
 
-README_ROWS = [("kim_pipe", "polardot_kim", "(2)"), ("ikedo_pipe", "polardot_ikedo", "(3) corrected"),
-               ("pts_pipe", "polardot_pts", "(5)"), ("paper_pipe", "polardot_paper", "(7)"),
+README_ROWS = [("kim_pipe", "polardot_polar", "(2)"), ("ikedo_pipe", "polardot_polar", "(3) corrected"),
+               ("pts_pipe", "polardot_polar", "(5)"), ("paper_pipe", "polardot_polar", "(7)"),
                ("paper_fast", "polardot_paper_fast", "(7), pipelined, latency 6"),
                ("cart", "polardot_cart", "(1)")]
 

@@ -55,6 +55,16 @@ std::string mismatch_text(const SweepResult& r) {
            std::to_string(r.first_want);
 }
 
+// The SUM3 wire of rtl/polardot_pipe.v where the Verilated model keeps it:
+// as the angle input of the third PROM1 copy, which reads it (the pipe
+// hands SUM1..SUM3 to its shell, u_shell, as addr_i; Verilator names the
+// slice at the copy's port, not the wire).
+template <class Root>
+std::uint32_t sum3_wire(const Root& root) {
+    return root
+        .polardot_pipe__DOT__u_shell__DOT____Vcellinp__g_copies__DOT__g_prom1__BRA__2__KET____DOT__u_prom1__angle_i;
+}
+
 // The SUM3 test: pair i is beta_n = i >> A, beta_l = i mod 2^A, with the
 // alphas drawn from the pair so that the results vary too.
 template <class Model>
@@ -78,7 +88,7 @@ Sum3Record run_sum3(const VerifyOptions& o) {
         [&](const AngleVector& v) {
             // Stage 1 now holds v: the wire must be its difference.
             const std::uint32_t want = (v.beta_n - v.beta_l) & m;
-            const std::uint32_t got = root.polardot_pipe__DOT__sum3;
+            const std::uint32_t got = sum3_wire(root);
             if (got != want && rec.sum3_mismatches++ == 0) {
                 first_wire = format_vector(v) + " sum3 " + std::to_string(got) + " want " +
                              std::to_string(want);

@@ -32,7 +32,8 @@
 #   --only CONFIG  run this configuration only (repeatable); default all of
 #                  kim_pipe kim_seq ikedo_pipe ikedo_seq pts_pipe pts_seq
 #                  paper_pipe paper_seq paper_fast fig2 pipe cart; also
-#                  paper_s<STAGES>m<MUL_CHUNKS> (polardot_paper, ONE_PROM=0);
+#                  paper_s<STAGES>m<MUL_CHUNKS> (polardot_polar, FORMULA=7,
+#                  ONE_PROM=0);
 #                  paper_fast is rtl/polardot_paper_fast.v as it stands
 #   --sweep        run paper_s0m1 and paper_s<1..3>m<1..4>, the search for
 #                  paper_fast (instead of the default list)
@@ -82,7 +83,7 @@ prom="$rtl/prom/polardot_cos_a${angle_w}_c${cos_w}.hex"
 harness="$root/synth/cost_harness.v"
 shared=(polardot_check polardot_rom polardot_cos polardot_pipereg polardot_mul polardot_combine
         polardot_combine_kim polardot_combine_ikedo polardot_combine_pts
-        polardot_combine_cart polardot_lookups polardot_outstage)
+        polardot_combine_cart polardot_outstage polardot_shell)
 
 need_tool() { command -v "$1" >/dev/null || { echo "cost.sh: $1 not found ($2)" >&2; exit 2; }; }
 need_tool yosys "apt-get install yosys"
@@ -107,15 +108,16 @@ fi
 
 # config NAME: sets formula, top, params (parameter overrides "NAME=VALUE ..."
 # beyond ANGLE_W, COS_W, PROM_FILE), shown (the params column), cpr (clocks
-# per result) and copies (PROM1 copies).
+# per result) and copies (PROM1 copies).  The polar study blocks are
+# polardot_polar at FORMULA = the equation number.
 config() {
-  local one=""
+  local one="" eq=""
   shown=""
   case "$1" in
-    kim_pipe|kim_seq) formula="(2)"; top=polardot_kim; lookups=5 ;;
-    ikedo_pipe|ikedo_seq) formula="(3)"; top=polardot_ikedo; lookups=4 ;;
-    pts_pipe|pts_seq) formula="(5)"; top=polardot_pts; lookups=3 ;;
-    paper_pipe|paper_seq|paper_s[0-3]m[1-4]) formula="(7)"; top=polardot_paper; lookups=3 ;;
+    kim_pipe|kim_seq) formula="(2)"; eq=2; lookups=5 ;;
+    ikedo_pipe|ikedo_seq) formula="(3)"; eq=3; lookups=4 ;;
+    pts_pipe|pts_seq) formula="(5)"; eq=5; lookups=3 ;;
+    paper_pipe|paper_seq|paper_s[0-3]m[1-4]) formula="(7)"; eq=7; lookups=3 ;;
     paper_fast) # polardot_paper_fast.v chooses STAGES and MUL_CHUNKS (see --sweep)
       formula="(7)"; top=polardot_paper_fast; params=""; cpr=1; copies=3
       shown=$(sed -n 's/^ *localparam integer \(STAGES\|MUL_CHUNKS\) *= *\([0-9]*\);.*/\1=\2/p' \
@@ -126,8 +128,9 @@ config() {
     cart) formula="(1)"; top=polardot_cart; params=""; cpr=1; copies=0; return ;;
     *) echo "cost.sh: unknown configuration $1 (see --help)" >&2; return 2 ;;
   esac
+  top=polardot_polar
   case "$1" in *_seq) one=1 ;; *) one=0 ;; esac
-  params="ONE_PROM=$one"
+  params="FORMULA=$eq ONE_PROM=$one"
   case "$1" in
     paper_pipe|paper_seq) params+=" STAGES=0" ;;
     paper_s*) local sm="${1#paper_s}"; params+=" STAGES=${sm%m*} MUL_CHUNKS=${sm#*m}" ;;
@@ -176,7 +179,7 @@ run() {
   : >"$problems"
   local files="" f chp="" mac=""
   local own="$top"  # the top's own files
-  [ "$top" = polardot_paper_fast ] && own="polardot_paper $top"
+  [ "$top" = polardot_paper_fast ] && own="polardot_polar $top"
   for f in "${shared[@]}" $own; do files+=" $rtl/$f.v"; done
   for f in $params; do chp+=" -set ${f%=*} ${f#*=}"; mac+=",.${f%=*}(${f#*=})"; done
   local defs="-DPOLARDOT_BLOCK=$top"

@@ -20,7 +20,7 @@
 //                          (default none)
 //   CARTESIAN              the block has polardot_cart's ports (six COS_W+1
 //                          bit components, only the COS_W parameter)
-// e.g. read_verilog -DPOLARDOT_BLOCK=polardot_kim -DPOLARDOT_BLOCK_PARAMS=,.ONE_PROM(1)
+// e.g. read_verilog -DPOLARDOT_BLOCK=polardot_polar -DPOLARDOT_BLOCK_PARAMS=,.FORMULA(2),.ONE_PROM(1)
 //
 // The block instance carries keep_hierarchy, so `stat` before `flatten`
 // counts the block and the harness apart (the harness adds IN_W + 1

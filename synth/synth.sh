@@ -44,7 +44,7 @@ for top in "${tops[@]}"; do
   stat="$out/$tag.stat.txt"
   netlist="$out/$tag.v"
   yosys -q -l "$log" -p "
-    read_verilog -defer $rtl/polardot_check.v $rtl/polardot_rom.v $rtl/polardot_cos.v $rtl/polardot_pipereg.v $rtl/polardot_mul.v $rtl/polardot_combine.v $rtl/$top.v
+    read_verilog -defer $rtl/polardot_check.v $rtl/polardot_rom.v $rtl/polardot_cos.v $rtl/polardot_pipereg.v $rtl/polardot_mul.v $rtl/polardot_combine.v $rtl/polardot_outstage.v $rtl/polardot_shell.v $rtl/$top.v
     chparam -set ANGLE_W $angle_w -set COS_W $cos_w -set PROM_FILE \"$prom\" $top
     hierarchy -top $top
     synth_ice40 -top $top

@@ -163,7 +163,8 @@ namespace {
 // A block of the study: its Verilated class, formula, mode, widths, the
 // latency and rate its header documents, and the probe of its registers.
 template <class VModel, Formula F, int OneProm, int AngleW, int CosW, int Latency, int Clocks,
-          template <int, bool, int> class ProbeT = KimProbe, int Stages = 0, bool Cartesian = false>
+          template <int, bool, int> class ProbeT = PolarProbe, int Stages = 0,
+          bool Cartesian = false>
 struct Block {
     using Model = VModel;
     static constexpr Formula formula = F;
@@ -178,21 +179,21 @@ struct Block {
 };
 // The fast block's STAGES, as rtl/polardot_paper_fast.v sets it.
 constexpr int kFastStages = 2;
-using KimPipe = Block<Vstudy_kim_pipe_a12_c12, Formula::kim, 0, 12, 12, 4, 1, KimProbe>;
-using KimSeq = Block<Vstudy_kim_seq_a12_c12, Formula::kim, 1, 12, 12, 8, 5, KimProbe>;
-using IkedoPipe = Block<Vstudy_ikedo_pipe_a12_c12, Formula::ikedo, 0, 12, 12, 4, 1, IkedoProbe>;
-using IkedoSeq = Block<Vstudy_ikedo_seq_a12_c12, Formula::ikedo, 1, 12, 12, 7, 4, IkedoProbe>;
-using PtsPipe = Block<Vstudy_pts_pipe_a12_c12, Formula::product_to_sum, 0, 12, 12, 4, 1, PtsProbe>;
-using PtsSeq = Block<Vstudy_pts_seq_a12_c12, Formula::product_to_sum, 1, 12, 12, 6, 3, PtsProbe>;
-using PaperPipe = Block<Vstudy_paper_pipe_a12_c12, Formula::paper, 0, 12, 12, 4, 1, PaperProbe>;
-using PaperSeq = Block<Vstudy_paper_seq_a12_c12, Formula::paper, 1, 12, 12, 6, 3, PaperProbe>;
+using KimPipe = Block<Vstudy_kim_pipe_a12_c12, Formula::kim, 0, 12, 12, 4, 1>;
+using KimSeq = Block<Vstudy_kim_seq_a12_c12, Formula::kim, 1, 12, 12, 8, 5>;
+using IkedoPipe = Block<Vstudy_ikedo_pipe_a12_c12, Formula::ikedo, 0, 12, 12, 4, 1>;
+using IkedoSeq = Block<Vstudy_ikedo_seq_a12_c12, Formula::ikedo, 1, 12, 12, 7, 4>;
+using PtsPipe = Block<Vstudy_pts_pipe_a12_c12, Formula::product_to_sum, 0, 12, 12, 4, 1>;
+using PtsSeq = Block<Vstudy_pts_seq_a12_c12, Formula::product_to_sum, 1, 12, 12, 6, 3>;
+using PaperPipe = Block<Vstudy_paper_pipe_a12_c12, Formula::paper, 0, 12, 12, 4, 1>;
+using PaperSeq = Block<Vstudy_paper_seq_a12_c12, Formula::paper, 1, 12, 12, 6, 3>;
 using PaperFast = Block<Vstudy_paper_fast_a12_c12, Formula::paper, 0, 12, 12, 4 + kFastStages, 1,
                         PaperFastProbe, kFastStages>;
-using Cart = Block<Vstudy_cart_a12_c12, Formula::cartesian, 0, 12, 12, 2, 1, KimProbe, 0, true>;
-using KimPipe8 = Block<Vstudy_kim_pipe_a8_c8, Formula::kim, 0, 8, 8, 4, 1, KimProbe>;
-using IkedoPipe8 = Block<Vstudy_ikedo_pipe_a8_c8, Formula::ikedo, 0, 8, 8, 4, 1, IkedoProbe>;
-using PtsPipe8 = Block<Vstudy_pts_pipe_a8_c8, Formula::product_to_sum, 0, 8, 8, 4, 1, PtsProbe>;
-using PaperPipe8 = Block<Vstudy_paper_pipe_a8_c8, Formula::paper, 0, 8, 8, 4, 1, PaperProbe>;
+using Cart = Block<Vstudy_cart_a12_c12, Formula::cartesian, 0, 12, 12, 2, 1, PolarProbe, 0, true>;
+using KimPipe8 = Block<Vstudy_kim_pipe_a8_c8, Formula::kim, 0, 8, 8, 4, 1>;
+using IkedoPipe8 = Block<Vstudy_ikedo_pipe_a8_c8, Formula::ikedo, 0, 8, 8, 4, 1>;
+using PtsPipe8 = Block<Vstudy_pts_pipe_a8_c8, Formula::product_to_sum, 0, 8, 8, 4, 1>;
+using PaperPipe8 = Block<Vstudy_paper_pipe_a8_c8, Formula::paper, 0, 8, 8, 4, 1>;
 using PaperFast8 = Block<Vstudy_paper_fast_a8_c8, Formula::paper, 0, 8, 8, 4 + kFastStages, 1,
                          PaperFastProbe, kFastStages>;
 
@@ -341,7 +342,7 @@ TEST_CASE("the study's cycle model catches a register that differs", "[study][rt
     // the cosine registers differ on the first vector.
     FormulaModel kim(Formula::kim, Widths{12, 12});
     FormulaModel ikedo(Formula::ikedo, Widths{12, 12});
-    BlockDut<Vstudy_kim_pipe_a12_c12, KimProbe<5, false, 0>> dut(kim.widths(), false);
+    BlockDut<Vstudy_kim_pipe_a12_c12, PolarProbe<5, false, 0>> dut(kim.widths(), false);
     StudyCycleModel wrong(ikedo, false, 0);
     const auto r = run_stream(dut, &wrong, kim, random_source(Widths{12, 12}, 100, 9),
                               tb::seeded_options(9, "wrong cycle model"));

@@ -57,10 +57,9 @@ Run run_icarus(int design, const std::vector<AngleVector>& vectors, std::uint64_
         rtl + "/prom/polardot_cos_a12_c12.hex\"' " + rtl + "/polardot_check.v " + rtl +
         "/polardot_rom.v " + rtl + "/polardot_cos.v " + rtl + "/polardot_pipereg.v " + rtl +
         "/polardot_mul.v " + rtl + "/polardot_combine.v " + rtl + "/polardot_fig2.v " + rtl +
-        "/polardot_pipe.v " + rtl + "/polardot_lookups.v " + rtl + "/polardot_outstage.v " + rtl +
+        "/polardot_pipe.v " + rtl + "/polardot_outstage.v " + rtl + "/polardot_shell.v " + rtl +
         "/polardot_combine_kim.v " + rtl + "/polardot_combine_ikedo.v " + rtl +
-        "/polardot_combine_pts.v " + rtl + "/polardot_kim.v " + rtl + "/polardot_ikedo.v " + rtl +
-        "/polardot_pts.v " + rtl + "/polardot_paper.v " + rtl + "/polardot_paper_fast.v " +
+        "/polardot_combine_pts.v " + rtl + "/polardot_polar.v " + rtl + "/polardot_paper_fast.v " +
         POLARDOT_ICARUS_TB + " > '" + dir + "/compile.log' 2>&1";
     Run r;
     if (tb::run_shell(compile) != 0) {

@@ -5,14 +5,15 @@
 
 #include <cmath>
 #include <memory>
+#include <type_traits>
 
 #include "polardot/fig2_cycle_model.hpp"
 #include "polardot/golden.hpp"
-#include "polardot/pipe_cycle_model.hpp"
 #include "polardot/sim/fig2_dut.hpp"
 #include "polardot/sim/fig2_models.hpp"
 #include "polardot/sim/stimulus.hpp"
 #include "polardot/sim/stream.hpp"
+#include "polardot/study_cycle_model.hpp"
 #include "reset_contract.hpp"
 #include "stream_checks.hpp"
 #include "tb_common.hpp"
@@ -80,7 +81,7 @@ TEMPLATE_TEST_CASE("corner cases under input gaps and bursty back-pressure", "[c
 // parameters are real.
 TEMPLATE_TEST_CASE("10^6 random vectors: bit-exact, sustained throughput, within 2 LSB", "[random]",
                    Seq12, Seq10x14, Pipe12, Pipe10x14) {
-    using CM = typename TestType::CycleModel;
+    using D = typename TestType::Design;
     Bench<TestType> b;
     const Widths w = TestType::widths;
     const std::uint64_t seed = tb::test_seed(1000 * w.angle_w + w.cos_w);
@@ -89,8 +90,8 @@ TEMPLATE_TEST_CASE("10^6 random vectors: bit-exact, sustained throughput, within
     tb::require_clean(r);
     REQUIRE(r.results == n);
     // Sustained: 3 clocks a result (seq) or 1 (pipe), plus the latency of the last one.
-    REQUIRE(r.clocks <= CM::kClocksPerResult * n + CM::kLatency);
-    REQUIRE(r.clocks >= CM::kClocksPerResult * n);
+    REQUIRE(r.clocks <= D::kClocksPerResult * n + D::kLatency);
+    REQUIRE(r.clocks >= D::kClocksPerResult * n);
     INFO("worst " << r.error.worst_lsb << " LSB at " << format_vector(r.error.worst_vector)
                   << ", rms " << r.error.rms_lsb());
     REQUIRE(r.error.worst_lsb <= 2.0 + 1e-9);
@@ -175,7 +176,7 @@ TEMPLATE_TEST_CASE(
 
 TEMPLATE_TEST_CASE("the documented latency and throughput: seq 6 and 3 clocks, pipe 4 and 1",
                    "[timing]", Seq12, Pipe12) {
-    using CM = typename TestType::CycleModel;
+    using D = typename TestType::Design;
     Bench<TestType> b;
     auto& dut = b.dut;
     BlockInputs in;
@@ -196,7 +197,11 @@ TEMPLATE_TEST_CASE("the documented latency and throughput: seq 6 and 3 clocks, p
         dut.tick();
     }
     // The loop starts in clock 1.
-    CHECK(clocks + 1 == CM::kLatency);
+    CHECK(clocks + 1 == D::kLatency);
+    if constexpr (std::is_same_v<typename TestType::CycleModel, StudyCycleModel>) {
+        CHECK(b.model.latency() == D::kLatency);  // the shell's model says the same
+        CHECK(b.model.clocks_per_result() == D::kClocksPerResult);
+    }
     CHECK(dut.dot() == b.golden.dot(in.vector));
 
     // Back to back: in_ready high once every kClocksPerResult clocks.
@@ -209,9 +214,9 @@ TEMPLATE_TEST_CASE("the documented latency and throughput: seq 6 and 3 clocks, p
         if (c.dut.in_ready()) accept_clocks.push_back(k);
         c.dut.tick();
     }
-    REQUIRE(accept_clocks.size() >= 30 / CM::kClocksPerResult - 1);
+    REQUIRE(accept_clocks.size() >= 30 / D::kClocksPerResult - 1);
     for (std::size_t i = 1; i < accept_clocks.size(); ++i) {
-        REQUIRE(accept_clocks[i] - accept_clocks[i - 1] == CM::kClocksPerResult);
+        REQUIRE(accept_clocks[i] - accept_clocks[i - 1] == D::kClocksPerResult);
     }
 }
 

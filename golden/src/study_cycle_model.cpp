@@ -33,6 +33,13 @@ StudyCycleModel::StudyCycleModel(const FormulaModel& formula, bool one_prom, int
     if (stages < 0 || stages > 3) throw std::invalid_argument("StudyCycleModel: STAGES 0..3");
 }
 
+StudyCycleModel::StudyCycleModel(const GoldenModel& golden)
+    : own_formula_(std::make_shared<const FormulaModel>(Formula::paper, golden.widths())),
+      formula_(*own_formula_),
+      one_prom_(false),
+      stages_(0),
+      lookups_(formula_lookups(Formula::paper)) {}
+
 int StudyCycleModel::latency() const {
     return (one_prom_ ? lookups_ + 3 : 4) + stages_;
 }

@@ -46,7 +46,7 @@ def test_the_command_line_prints_one_item_a_line(capsys):
     out = capsys.readouterr().out.split()
     assert out[0] == "polardot_check.v" and out[-1] == "polardot_fig2.v"
     assert blocks.main(["params", "kim_seq"]) == 0
-    assert capsys.readouterr().out.split() == ["ONE_PROM=1"]
+    assert capsys.readouterr().out.split() == ["FORMULA=2", "ONE_PROM=1"]
 
 
 def test_an_unknown_block_is_an_error(capsys):

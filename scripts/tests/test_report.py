@@ -32,9 +32,9 @@ def test_readme_summary_is_made_of_the_report_figures():
     by, acc = report.parse_report(committed())
     text = report.readme_summary(by, acc)
     paper = by["paper_pipe"]
-    assert "| `polardot_paper` | (7) | %s | %s |" % (paper["hx8k_lut4"], paper["hx8k_ram40"]) in text
+    assert "| `polardot_polar` | (7) | %s | %s |" % (paper["hx8k_lut4"], paper["hx8k_ram40"]) in text
     by["paper_pipe"] = dict(paper, hx8k_lut4="999")
-    assert "| `polardot_paper` | (7) | 999 |" in report.readme_summary(by, acc)
+    assert "| `polardot_polar` | (7) | 999 |" in report.readme_summary(by, acc)
 
 
 def test_no_spec_section_is_cited():

@@ -12,12 +12,4 @@ std::string describe(const Fig2Registers& r) {
     return s.str();
 }
 
-std::string describe(const PipeRegisters& r) {
-    std::ostringstream s;
-    s << "rg1..4=" << r.rg1 << "," << r.rg2 << "," << r.rg3 << "," << r.rg4 << " valid=" << r.valid1
-      << r.valid2 << r.valid3 << " rg5..7=" << r.rg5 << "," << r.rg6 << "," << r.rg7
-      << " out=" << r.out_valid << "/" << r.dot;
-    return s.str();
-}
-
 }  // namespace polardot::sim

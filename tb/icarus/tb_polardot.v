@@ -13,8 +13,9 @@
 //
 // Parameters (set with iverilog -P)
 //   DESIGN     0: polardot_fig2, 1: polardot_pipe, and the cost study's
-//              blocks: 2/3 polardot_kim ONE_PROM=0/1, 4/5 polardot_ikedo,
-//              6/7 polardot_pts, 8/9 polardot_paper, 10 polardot_paper_fast
+//              blocks, polardot_polar at ONE_PROM=0/1: 2/3 FORMULA=2 (Kim),
+//              4/5 FORMULA=3 (Ikedo), 6/7 FORMULA=5 (product to sum),
+//              8/9 FORMULA=7 (the paper's); 10 polardot_paper_fast
 //   ANGLE_W    angle code width
 //   COS_W      cosine width
 //   PROM_FILE  absolute path of PROM1's table
@@ -76,13 +77,13 @@ module tb_polardot;
             .out_valid_o(out_valid), .out_ready_i(out_ready), .dot_o(dot)); \
       end
       if (DESIGN == 2 || DESIGN == 3) begin : g_kim
-        `POLARDOT_STUDY_DUT(g_dut, polardot_kim, `POLARDOT_COMMA .ONE_PROM(DESIGN - 2))
+        `POLARDOT_STUDY_DUT(g_dut, polardot_polar, `POLARDOT_COMMA .FORMULA(2) `POLARDOT_COMMA .ONE_PROM(DESIGN - 2))
       end else if (DESIGN == 4 || DESIGN == 5) begin : g_ikedo
-        `POLARDOT_STUDY_DUT(g_dut, polardot_ikedo, `POLARDOT_COMMA .ONE_PROM(DESIGN - 4))
+        `POLARDOT_STUDY_DUT(g_dut, polardot_polar, `POLARDOT_COMMA .FORMULA(3) `POLARDOT_COMMA .ONE_PROM(DESIGN - 4))
       end else if (DESIGN == 6 || DESIGN == 7) begin : g_pts
-        `POLARDOT_STUDY_DUT(g_dut, polardot_pts, `POLARDOT_COMMA .ONE_PROM(DESIGN - 6))
+        `POLARDOT_STUDY_DUT(g_dut, polardot_polar, `POLARDOT_COMMA .FORMULA(5) `POLARDOT_COMMA .ONE_PROM(DESIGN - 6))
       end else if (DESIGN == 8 || DESIGN == 9) begin : g_paper
-        `POLARDOT_STUDY_DUT(g_dut, polardot_paper, `POLARDOT_COMMA .ONE_PROM(DESIGN - 8))
+        `POLARDOT_STUDY_DUT(g_dut, polardot_polar, `POLARDOT_COMMA .FORMULA(7) `POLARDOT_COMMA .ONE_PROM(DESIGN - 8))
       end else begin : g_paper_fast
         `POLARDOT_STUDY_DUT(g_dut, polardot_paper_fast, )
       end

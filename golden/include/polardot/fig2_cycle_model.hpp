@@ -41,7 +41,7 @@ public:
 
     // Outputs during the current clock, a function of the registers and
     // rst_n alone (in_ready does not depend on out_ready; the argument is for
-    // symmetry with PipeCycleModel).  in_ready is low while rst_n is low: a
+    // symmetry with StudyCycleModel).  in_ready is low while rst_n is low: a
     // vector offered during reset is not taken.
     bool in_ready(bool out_ready = false, bool rst_n = true) const {
         (void)out_ready;

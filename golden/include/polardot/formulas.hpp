@@ -3,8 +3,8 @@
 // (1) Cartesian, (2) Kim et al., (3) Ikedo corrected, (5) product to sum and
 // (7) the paper's, each with the PROM1 table of docs/formats.md, exact
 // integer arithmetic and one final rounding (round half up), as the RTL
-// blocks polardot_cart, polardot_kim, polardot_ikedo, polardot_pts and
-// polardot_paper / polardot_fig2 / polardot_pipe compute them.
+// blocks polardot_cart, polardot_polar (FORMULA 2, 3, 5, 7) and
+// polardot_fig2 / polardot_pipe compute them.
 #pragma once
 
 #include <array>
@@ -89,7 +89,7 @@ public:
     CartesianVector cartesian(std::uint32_t alpha, std::uint32_t beta) const;
 
     // The polar blocks' two halves, in the order of their addr_i and cos_q
-    // (rtl/polardot_kim.v etc.): the angle codes looked up (the first
+    // (rtl/polardot_polar.v): the angle codes looked up (the first
     // formula_lookups() entries), and the arithmetic on the cosines read.
     using Lookups = std::array<std::uint32_t, 5>;
     Lookups lookup_angles(const AngleVector& v) const;

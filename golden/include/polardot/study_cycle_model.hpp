@@ -1,23 +1,25 @@
 // SPDX-License-Identifier: Apache-2.0
-// Cycle model of the cost study's polar blocks (polardot_kim, polardot_ikedo,
-// polardot_pts, polardot_paper, polardot_paper_fast): the registers of the
-// shared shell, rtl/polardot_lookups.v (either mode) and
-// rtl/polardot_outstage.v (with STAGES arithmetic stages), one call per
-// rising edge.  The formula enters through FormulaModel::lookup_angles() and
-// FormulaModel::combine().
+// Cycle model of the blocks built on the shared shell, rtl/polardot_shell.v
+// (either mode, with its output side rtl/polardot_outstage.v and STAGES
+// arithmetic stages): the cost study's polar blocks (polardot_polar at each
+// FORMULA, polardot_paper_fast) and the pipelined block polardot_pipe.  The
+// shell's registers, one call per rising edge.  The formula enters through
+// FormulaModel::lookup_angles() and FormulaModel::combine().
 #pragma once
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 
 #include "polardot/fig2_cycle_model.hpp"  // BlockInputs
 #include "polardot/formulas.hpp"
+#include "polardot/golden.hpp"
 
 namespace polardot {
 
 struct StudyRegisters {
-    std::uint64_t held = 0;  // {aN, bN, aL, bL}, ANGLE_W bits each, aN on top
+    std::uint64_t held = 0;  // {aN, bN, aL, bL} (RG1..RG4), ANGLE_W bits each, aN on top
     // ONE_PROM = 0: valid bits of held_q, the PROM reads and cos_q.
     bool valid1 = false, valid2 = false, valid3 = false;
     // ONE_PROM = 1: the read sequencer.
@@ -26,7 +28,7 @@ struct StudyRegisters {
     bool rd_valid = false;
     std::uint32_t rd_idx = 0;
     bool set_valid = false;
-    std::array<std::int32_t, 5> cos{};  // cos_q, in the order of the lookups
+    std::array<std::int32_t, 5> cos{};  // cos_q, in the order of the lookups (pipe: RG5..RG7)
     std::uint32_t stage_valid = 0;      // bit j-1: arithmetic stage j
     bool out_valid = false;
     std::int32_t dot = 0;
@@ -36,7 +38,11 @@ std::string describe(const StudyRegisters& r);
 
 class StudyCycleModel {
 public:
+    // formula: the block's formula model (it must outlive the cycle model).
     StudyCycleModel(const FormulaModel& formula, bool one_prom, int stages);
+    // polardot_pipe: formula (7), three PROM1 copies, no arithmetic stage, at
+    // the golden model's widths (its own formula model, made here).
+    explicit StudyCycleModel(const GoldenModel& golden);
 
     // Low while rst_n is low: a vector offered during reset is not taken.
     bool in_ready(bool out_ready, bool rst_n = true) const;
@@ -52,6 +58,7 @@ private:
     bool take(bool out_ready) const;                         // the arithmetic takes cos_q this edge
     std::uint32_t address(std::uint64_t held, int k) const;  // angle code of lookup k
 
+    std::shared_ptr<const FormulaModel> own_formula_;  // the pipe's, when made here
     const FormulaModel& formula_;
     bool one_prom_;
     int stages_;

@@ -3,27 +3,21 @@
 // polardot_pipe, for run_stream().  VModel is the Verilated class (any
 // ANGLE_W / COS_W build); Design says which block it is and how to read its
 // registers from the model's root structure, where Verilator keeps them
-// under their RTL names (polardot_fig2__DOT__rg5_q).  Marking
-// them public_flat_rd instead would add VerilatedScope objects, whose
-// destructors deadlock in Verilator 5.006 when two models are alive.
+// under their RTL names (polardot_fig2__DOT__rg5_q; polardot_pipe's are its
+// shell's, read by the shell probe of polardot/sim/shell_probe.hpp).
+// Marking them public_flat_rd instead would add VerilatedScope objects,
+// whose destructors deadlock in Verilator 5.006 when two models are alive.
 #pragma once
 
 #include <cstdint>
 
 #include "polardot/fig2_cycle_model.hpp"
-#include "polardot/pipe_cycle_model.hpp"
 #include "polardot/prom_locate.hpp"
 #include "polardot/sim/harness.hpp"
+#include "polardot/sim/shell_probe.hpp"
+#include "polardot/study_cycle_model.hpp"
 
 namespace polardot::sim {
-
-// Sign-extend the low `bits` bits of a Verilated value.
-inline std::int32_t sign_extend(std::uint64_t value, int bits) {
-    const std::uint64_t m = std::uint64_t{1} << (bits - 1);
-    const std::uint64_t v = value & ((std::uint64_t{1} << bits) - 1);
-    return static_cast<std::int32_t>(static_cast<std::int64_t>(v ^ m) -
-                                     static_cast<std::int64_t>(m));
-}
 
 // The registers of polardot_fig2, read from a Verilated root structure
 // (C++ or SystemC build alike).
@@ -49,47 +43,39 @@ Fig2Registers read_fig2_registers(const Root& rt, const Widths& widths) {
     return g;
 }
 
-// The registers of polardot_pipe.
-template <class Root>
-PipeRegisters read_pipe_registers(const Root& rt, const Widths& widths) {
-    const auto* r = &rt;
-    const int cos_bits = widths.cos_w + 1;
-    PipeRegisters g;
-    g.rg1 = r->polardot_pipe__DOT__rg1_q;
-    g.rg2 = r->polardot_pipe__DOT__rg2_q;
-    g.rg3 = r->polardot_pipe__DOT__rg3_q;
-    g.rg4 = r->polardot_pipe__DOT__rg4_q;
-    const unsigned valid = r->polardot_pipe__DOT__valid_q;  // [3:1], bit 0 is stage 1
-    g.valid1 = (valid & 1U) != 0;
-    g.valid2 = (valid & 2U) != 0;
-    g.valid3 = (valid & 4U) != 0;
-    g.rg5 = sign_extend(r->polardot_pipe__DOT__rg5_q, cos_bits);
-    g.rg6 = sign_extend(r->polardot_pipe__DOT__rg6_q, cos_bits);
-    g.rg7 = sign_extend(r->polardot_pipe__DOT__rg7_q, cos_bits);
-    g.out_valid = r->polardot_pipe__DOT__out_valid_q != 0;
-    g.dot = sign_extend(r->polardot_pipe__DOT__dot_q, widths.cos_w + 2);
-    return g;
-}
+// polardot_pipe is its shell (rtl/polardot_shell.v) with three lookups,
+// three PROM1 copies and no arithmetic stage: its registers are the shell's.
+POLARDOT_SHELL_PROBE(PipeShellProbe, polardot_pipe__DOT__)
 
-// The two blocks: their registers, cycle models and names.
+// The two blocks: their registers, cycle models, names, and the latency
+// (taken in clock 0, on dot_o from this clock) and clocks per result their
+// RTL headers document.
 struct Fig2Design {
     using Registers = Fig2Registers;
     using CycleModel = Fig2CycleModel;
     static constexpr const char* kName = "seq";
     static constexpr const char* kTitle = "seq (Fig. 2, one PROM)";
+    static constexpr int kLatency = Fig2CycleModel::kLatency;
+    static constexpr int kClocksPerResult = Fig2CycleModel::kClocksPerResult;
     template <class Root>
     static Registers read(const Root& r, const Widths& w) {
         return read_fig2_registers(r, w);
     }
 };
+// The pipe's cycle model is the shell's, StudyCycleModel, made from the
+// golden model as polardot_pipe has it (formula (7), three PROM1 copies, no
+// arithmetic stage).
 struct PipeDesign {
-    using Registers = PipeRegisters;
-    using CycleModel = PipeCycleModel;
+    using Probe = PipeShellProbe<3, false, 0>;
+    using Registers = Probe::Registers;
+    using CycleModel = StudyCycleModel;
     static constexpr const char* kName = "pipe";
     static constexpr const char* kTitle = "pipe (one result per clock, three PROM1 copies)";
+    static constexpr int kLatency = 4;
+    static constexpr int kClocksPerResult = 1;
     template <class Root>
     static Registers read(const Root& r, const Widths& w) {
-        return read_pipe_registers(r, w);
+        return Probe::read(r, w);
     }
 };
 

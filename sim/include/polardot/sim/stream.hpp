@@ -17,7 +17,6 @@
 
 #include "polardot/fig2_cycle_model.hpp"
 #include "polardot/golden.hpp"
-#include "polardot/pipe_cycle_model.hpp"
 #include "polardot/sim/scoreboard.hpp"
 #include "polardot/sim/stimulus.hpp"
 
@@ -62,7 +61,6 @@ struct StreamReport {
 };
 
 std::string describe(const Fig2Registers& r);
-std::string describe(const PipeRegisters& r);
 
 // No cycle model: run_stream<Dut, NoCycleModel>(dut, nullptr, ...).
 struct NoCycleModel {
