@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
 // The blocks' contract at elaboration (rtl/polardot_check.v): every
-// parameter outside its supported range, and an empty table name, stops
-// Verilator, Icarus and Yosys with a message naming it; a missing table
-// stops each of them too; the supported extremes elaborate.  The ranges of
-// ANGLE_W and COS_W are the golden model's (Widths::validate).
+// parameter outside its supported range, a FORMULA that is none of the
+// study's, register stages asked of a formula without them, and an empty
+// table name, stops Verilator, Icarus and Yosys with a message naming it; a
+// missing table stops each of them too; the supported extremes elaborate.
+// The ranges of ANGLE_W and COS_W are the golden model's (Widths::validate).
 #include <catch2/catch.hpp>
 
 #include <unistd.h>
@@ -56,11 +57,11 @@ std::string rtl_files(const std::string& top) {
     std::string files;
     for (const char* f :
          {"polardot_check", "polardot_rom", "polardot_cos", "polardot_pipereg", "polardot_mul",
-          "polardot_combine", "polardot_lookups", "polardot_outstage", "polardot_combine_kim",
+          "polardot_combine", "polardot_outstage", "polardot_shell", "polardot_combine_kim",
           "polardot_combine_ikedo", "polardot_combine_pts", "polardot_combine_cart"}) {
         files += " " + kRtl + "/" + f + ".v";
     }
-    if (top == "polardot_paper_fast") files += " " + kRtl + "/polardot_paper.v";
+    if (top == "polardot_paper_fast") files += " " + kRtl + "/polardot_polar.v";
     const std::string own = kRtl + "/" + top + ".v";
     if (files.find(own) == std::string::npos) files += " " + own;
     return files;
@@ -69,9 +70,8 @@ std::string rtl_files(const std::string& top) {
 // Does the top have a PROM table parameter (PROM_FILE, or MEM_FILE for the ROM)?
 std::string table_param(const std::string& top) {
     if (top == "polardot_rom") return "MEM_FILE";
-    for (const char* t :
-         {"polardot_fig2", "polardot_pipe", "polardot_kim", "polardot_ikedo", "polardot_pts",
-          "polardot_paper", "polardot_paper_fast", "polardot_cos", "polardot_lookups"}) {
+    for (const char* t : {"polardot_fig2", "polardot_pipe", "polardot_polar", "polardot_paper_fast",
+                          "polardot_cos", "polardot_shell"}) {
         if (top == t) return "PROM_FILE";
     }
     return "";
@@ -93,6 +93,22 @@ struct Elab {
         return p;
     }
 };
+
+// Every block with angle inputs, as elaborated for the tests: the polar
+// study block at each FORMULA.
+std::vector<Elab> angle_blocks() {
+    std::vector<Elab> v{{"polardot_fig2", {}}, {"polardot_pipe", {}}};
+    for (const char* f : {"2", "3", "5", "7"}) v.push_back({"polardot_polar", {{"FORMULA", f}}});
+    v.push_back({"polardot_paper_fast", {}});
+    return v;
+}
+
+// "top NAME=VALUE ...", for the messages.
+std::string describe(const Elab& e) {
+    std::string s = e.top;
+    for (const auto& [k, v] : e.params) s += " " + k + "=" + v;
+    return s;
+}
 
 Result verilator(const Elab& e, const TempDir& dir) {
     std::string cmd = std::string(POLARDOT_VERILATOR) + " --lint-only -Wall " + kRtl + "/lint.vlt" +
@@ -124,12 +140,17 @@ Result yosys(const Elab& e, const TempDir& dir) {
 }
 
 // One rejected value: the top, the parameter and value, and the range the
-// message must state ("" for an empty table).
+// message must state ("" for an empty table); or, for a value that is not
+// outside a range (FORMULA, the rule between FORMULA and STAGES or
+// MUL_CHUNKS), the messages themselves.
 struct Rejected {
     std::string top;
     std::string param;
-    std::string value;  // as written to the tool; "" with param = table: left empty
-    std::string range;  // "[lo, hi]"
+    std::string value;         // as written to the tool; "" with param = table: left empty
+    std::string range;         // "[lo, hi]"; "" for an empty table or a message given below
+    Params with{};             // set alongside (the FORMULA of a rule)
+    std::string sim_text{};    // Verilator's and Icarus' message, when not a range's
+    std::string yosys_text{};  // Yosys' message, when not a range's
 };
 
 std::string range(int lo, int hi) {
@@ -147,9 +168,8 @@ std::vector<Rejected> rejected_values() {
         v.push_back({top, p, std::to_string(lo - 1), range(lo, hi)});
         v.push_back({top, p, std::to_string(hi + 1), range(lo, hi)});
     };
-    for (const char* top :
-         {"polardot_fig2", "polardot_pipe", "polardot_kim", "polardot_ikedo", "polardot_pts",
-          "polardot_paper", "polardot_paper_fast", "polardot_cos", "polardot_lookups"}) {
+    for (const char* top : {"polardot_fig2", "polardot_pipe", "polardot_polar",
+                            "polardot_paper_fast", "polardot_cos", "polardot_shell"}) {
         both(top, "ANGLE_W", a0, a1);
         both(top, "COS_W", c0, c1);
         v.push_back({top, "PROM_FILE", "", ""});
@@ -159,12 +179,37 @@ std::vector<Rejected> rejected_values() {
           "polardot_combine_pts", "polardot_combine_cart"}) {
         both(top, "COS_W", c0, c1);
     }
-    for (const char* top :
-         {"polardot_kim", "polardot_ikedo", "polardot_pts", "polardot_paper", "polardot_lookups"}) {
+    for (const char* top : {"polardot_polar", "polardot_shell"}) {
         both(top, "ONE_PROM", 0, 1);
     }
-    both("polardot_paper", "STAGES", 0, 3);
-    both("polardot_paper", "MUL_CHUNKS", 1, 4);
+    both("polardot_polar", "STAGES", 0, 3);
+    both("polardot_polar", "MUL_CHUNKS", 1, 4);
+    both("polardot_shell", "STAGES", 0, 3);
+    // Values no range describes, with their messages: each FORMULA next to
+    // one of the study's polar formulas (2, 3, 5, 7) that is none of them;
+    // and for every formula but (7), STAGES and MUL_CHUNKS one step above
+    // their defaults (register stages, and MUL1's slices, are (7)'s alone).
+    const std::string check = " (rtl/polardot_check.v)";
+    auto polar = [&](const std::string& p, const std::string& value, const Params& with,
+                     const std::string& sim, const std::string& yosys) {
+        v.push_back({"polardot_polar", p, value, "", with, sim + check, yosys + check});
+    };
+    for (const std::string f : {"1", "4", "6", "8"}) {
+        polar(
+            "FORMULA", f, {},
+            "polardot_polar: FORMULA = " + f + " is not a polar formula of the study: 2, 3, 5 or 7",
+            "polardot: FORMULA is not a polar formula of the study: 2, 3, 5 or 7");
+    }
+    for (const std::string f : {"2", "3", "5"}) {
+        polar("STAGES", "1", {{"FORMULA", f}},
+              "polardot_polar: STAGES = 1 needs FORMULA 7; FORMULA = " + f +
+                  " has no register stage, STAGES at most 0",
+              "polardot: STAGES above 0 needs FORMULA 7");
+        polar("MUL_CHUNKS", "3", {{"FORMULA", f}},
+              "polardot_polar: MUL_CHUNKS = 3 needs FORMULA 7; FORMULA = " + f +
+                  " has no register stage, MUL_CHUNKS at most 2",
+              "polardot: MUL_CHUNKS above 2 needs FORMULA 7");
+    }
     both("polardot_combine", "STAGES", 0, 3);
     both("polardot_combine", "MUL_CHUNKS", 1, 4);
     both("polardot_outstage", "STAGES", 0, 3);
@@ -175,8 +220,8 @@ std::vector<Rejected> rejected_values() {
     both("polardot_mul", "B_W", c0 + 2, c1 + 2);
     both("polardot_pipereg", "WIDTH", 1, 128);
     both("polardot_pipereg", "ENABLE", 0, 1);
-    both("polardot_lookups", "LOOKUPS", 2, 5);
-    both("polardot_lookups", "IN_W", 1, 4 * a1);
+    both("polardot_shell", "LOOKUPS", 2, 5);
+    both("polardot_shell", "IN_W", 1, 4 * a1);
     both("polardot_rom", "WIDTH", 1, 128);
     both("polardot_rom", "ADDR_W", a0 - 2, a1 - 2);
     v.push_back({"polardot_rom", "MEM_FILE", "", ""});
@@ -184,7 +229,7 @@ std::vector<Rejected> rejected_values() {
 }
 
 Elab elab_of(const Rejected& r) {
-    Elab e{r.top, {}, false};
+    Elab e{r.top, r.with, false};
     if (r.param == table_param(r.top)) {
         e.empty_table = true;
     } else {
@@ -195,6 +240,7 @@ Elab elab_of(const Rejected& r) {
 
 // The simulators' message (Verilator, Icarus): module, parameter, value, range.
 std::string sim_message(const Rejected& r) {
+    if (!r.sim_text.empty()) return r.sim_text;
     if (r.range.empty()) return r.top + ": " + r.param + " is empty; give the absolute path";
     return r.top + ": " + r.param + " = " + r.value + " is outside its supported range " + r.range +
            " (rtl/polardot_check.v)";
@@ -202,6 +248,7 @@ std::string sim_message(const Rejected& r) {
 
 // Yosys 0.23 prints an elaboration $error's text without its arguments.
 std::string yosys_message(const Rejected& r) {
+    if (!r.yosys_text.empty()) return "ERROR: " + r.yosys_text;
     if (r.range.empty()) return "ERROR: polardot: PROM_FILE is empty; give the absolute path";
     return "ERROR: polardot: " + r.param + " is outside its supported range (rtl/polardot_check.v)";
 }
@@ -215,8 +262,11 @@ void check_rejects(Tool tool, const char* name, bool negatives, bool (*skip)(con
         if (skip != nullptr && skip(r)) continue;
         const Result res = tool(elab_of(r), dir);
         const std::string want = std::string(name) == "yosys" ? yosys_message(r) : sim_message(r);
-        INFO(name << ": " << r.top << " " << r.param << "=" << (r.value.empty() ? "\"\"" : r.value)
-                  << "\nexpected: " << want << "\n--- output ---\n"
+        std::string with;
+        for (const auto& [k, val] : r.with) with += " " + k + "=" + val;
+        INFO(name << ": " << r.top << with << " " << r.param << "="
+                  << (r.value.empty() ? "\"\"" : r.value) << "\nexpected: " << want
+                  << "\n--- output ---\n"
                   << res.output);
         CHECK(res.status != 0);
         CHECK(res.output.find(want) != std::string::npos);
@@ -259,7 +309,7 @@ TEST_CASE("icarus rejects every out-of-range parameter and an empty PROM_FILE at
     // check can run; non-zero status all the same (checked here).
     auto zero_width = [](const Rejected& r) {
         return (r.param == "WIDTH" && r.top == "polardot_outstage") ||
-               (r.param == "IN_W" && r.top == "polardot_lookups");
+               (r.param == "IN_W" && r.top == "polardot_shell");
     };
     TempDir dir;
     for (const Rejected& r : rejected_values()) {
@@ -271,7 +321,7 @@ TEST_CASE("icarus rejects every out-of-range parameter and an empty PROM_FILE at
     }
     check_rejects(icarus, "icarus", true, [](const Rejected& r) {
         return r.value == "0" && ((r.param == "WIDTH" && r.top == "polardot_outstage") ||
-                                  (r.param == "IN_W" && r.top == "polardot_lookups"));
+                                  (r.param == "IN_W" && r.top == "polardot_shell"));
     });
 }
 
@@ -289,17 +339,36 @@ TEST_CASE("each tool accepts the supported extremes") {
                       a1 = std::to_string(Widths::kMaxAngleW),
                       c0 = std::to_string(Widths::kMinCosW), c1 = std::to_string(Widths::kMaxCosW);
     SECTION("verilator: every block at the smallest and largest widths, lint clean") {
-        for (const char* top : {"polardot_fig2", "polardot_pipe", "polardot_kim", "polardot_ikedo",
-                                "polardot_pts", "polardot_paper", "polardot_paper_fast"}) {
+        for (const Elab& block : angle_blocks()) {
             for (const auto& [a, c] : {std::pair{a0, c0}, std::pair{a1, c1}}) {
-                const Result r = verilator({top, {{"ANGLE_W", a}, {"COS_W", c}}}, dir);
-                INFO(top << " at " << a << "/" << c << "\n" << r.output);
+                Elab e = block;
+                e.params.emplace_back("ANGLE_W", a);
+                e.params.emplace_back("COS_W", c);
+                const Result r = verilator(e, dir);
+                INFO(describe(block) << " at " << a << "/" << c << "\n" << r.output);
                 CHECK(r.status == 0);
             }
         }
         for (const std::string& c : {c0, c1}) {
             const Result r = verilator({"polardot_cart", {{"COS_W", c}}}, dir);
             INFO("polardot_cart at COS_W " << c << "\n" << r.output);
+            CHECK(r.status == 0);
+        }
+        // FORMULA 7 at its most stages and slices in both modes; the other
+        // formulas at MUL_CHUNKS 1 (below the default, which they ignore).
+        for (const char* one : {"0", "1"}) {
+            const Result r = verilator(
+                {"polardot_polar",
+                 {{"FORMULA", "7"}, {"ONE_PROM", one}, {"STAGES", "3"}, {"MUL_CHUNKS", "4"}}},
+                dir);
+            INFO("polardot_polar FORMULA 7 STAGES 3 MUL_CHUNKS 4 ONE_PROM " << one << "\n"
+                                                                            << r.output);
+            CHECK(r.status == 0);
+        }
+        for (const char* f : {"2", "3", "5"}) {
+            const Result r =
+                verilator({"polardot_polar", {{"FORMULA", f}, {"MUL_CHUNKS", "1"}}}, dir);
+            INFO("polardot_polar FORMULA " << f << " MUL_CHUNKS 1\n" << r.output);
             CHECK(r.status == 0);
         }
         // MUL1 in every slicing at every COS_W where ceil(B_W / CHUNKS) would
@@ -316,11 +385,11 @@ TEST_CASE("each tool accepts the supported extremes") {
         }
     }
     SECTION("icarus: each block at 12/12 runs past time 0; the checker at the extremes") {
-        for (const char* top :
-             {"polardot_fig2", "polardot_pipe", "polardot_kim", "polardot_ikedo", "polardot_pts",
-              "polardot_paper", "polardot_paper_fast", "polardot_cart"}) {
-            const Result r = icarus({top, {}}, dir);
-            INFO(top << "\n" << r.output);
+        std::vector<Elab> blocks = angle_blocks();
+        blocks.push_back({"polardot_cart", {}});
+        for (const Elab& block : blocks) {
+            const Result r = icarus(block, dir);
+            INFO(describe(block) << "\n" << r.output);
             CHECK(r.status == 0);
             CHECK(r.output.find("FATAL") == std::string::npos);
         }
@@ -338,10 +407,11 @@ TEST_CASE("each tool accepts the supported extremes") {
             CHECK(r.output.find("FATAL") == std::string::npos);
         }
     }
-    SECTION("yosys: fig2 and paper_fast at 12/12 with the table; the checker at the extremes") {
-        for (const char* top : {"polardot_fig2", "polardot_paper_fast"}) {
-            const Result r = yosys({top, {}}, dir);
-            INFO(top << "\n" << r.output);
+    SECTION("yosys: fig2, paper_fast and (2) with one PROM at 12/12; the checker at the extremes") {
+        for (const Elab& block : {Elab{"polardot_fig2", {}}, Elab{"polardot_paper_fast", {}},
+                                  Elab{"polardot_polar", {{"FORMULA", "2"}, {"ONE_PROM", "1"}}}}) {
+            const Result r = yosys(block, dir);
+            INFO(describe(block) << "\n" << r.output);
             CHECK(r.status == 0);
             CHECK(r.output.find("ERROR") == std::string::npos);
         }
