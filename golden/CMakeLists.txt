@@ -10,7 +10,6 @@ add_library(polardot_golden STATIC
     src/angles.cpp
     src/prom_hex.cpp
     src/fig2_cycle_model.cpp
-    src/pipe_cycle_model.cpp
     src/accuracy.cpp
     src/formulas.cpp
     src/study_cycle_model.cpp)

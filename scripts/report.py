@@ -396,8 +396,9 @@ def render_report(data):
     mva = data["mult_vs_add"]
     shell = ["rtl/" + f for f in blocks.fileset(m, "shell")]
     own = {b: "rtl/" + m["blocks"][b]["files"][-1] for b in ("fig2", "pipe", "paper_fast")}
+    polar = "rtl/" + m["blocks"]["kim_pipe"]["files"][-1]  # the polar study blocks' one top
     ctx = {
-        "d": data, "md_table": md_table, "own": own, "shell": shell,
+        "d": data, "md_table": md_table, "own": own, "shell": shell, "polar": polar,
         "formula_rows": formula_rows(data), "accuracy_rows": accuracy_rows(data),
         "operation_rows": operation_rows(data), "paper_count": paper_count(data),
         "shifters": shifter_words(data), "up5k_polar": up5k_polar_fmax(data, m),
@@ -622,7 +623,7 @@ def conclusions(data):
 
 
 def fast_sweep(sweep_dir):
-    """Fmax of polardot_paper over STAGES and MUL_CHUNKS (cost.sh --sweep)."""
+    """Fmax of polardot_polar at FORMULA 7 over STAGES and MUL_CHUNKS (cost.sh --sweep)."""
     path = os.path.join(sweep_dir, "cost.tsv")
     if not os.path.exists(path):
         return None

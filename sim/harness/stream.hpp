@@ -18,7 +18,6 @@
 
 #include "polardot/fig2_cycle_model.hpp"
 #include "polardot/golden.hpp"
-#include "polardot/pipe_cycle_model.hpp"
 #include "check/scoreboard.hpp"
 #include "harness/drive.hpp"
 #include "vectors/stimulus.hpp"
@@ -64,7 +63,6 @@ struct StreamReport {
 };
 
 std::string describe(const Fig2Registers& r);
-std::string describe(const PipeRegisters& r);
 
 // No cycle model: run_stream<Dut, NoCycleModel>(dut, nullptr, ...).
 struct NoCycleModel {
