@@ -58,14 +58,14 @@ bool StudyCycleModel::take(bool out_ready) const {
     return stages_ == 0 ? en_out : stage_en(regs_.stage_valid, stages_, 1, en_out);
 }
 
-std::uint32_t StudyCycleModel::address(std::uint64_t held, int k) const {
+FormulaModel::Lookups StudyCycleModel::addresses(std::uint64_t held) const {
     const std::uint32_t w = static_cast<std::uint32_t>(formula_.widths().angle_w);
     const std::uint32_t m = formula_.widths().angle_mask();
     const AngleVector v{static_cast<std::uint32_t>(held >> (3 * w)) & m,
                         static_cast<std::uint32_t>(held >> (2 * w)) & m,
                         static_cast<std::uint32_t>(held >> w) & m,
                         static_cast<std::uint32_t>(held) & m};
-    return formula_.lookup_angles(v)[static_cast<std::size_t>(k)];
+    return formula_.lookup_angles(v);
 }
 
 bool StudyCycleModel::in_ready(bool out_ready, bool rst_n) const {
@@ -108,7 +108,8 @@ void StudyCycleModel::step(const BlockInputs& in) {
         if (en3) regs_.valid3 = q.valid2;
         if (en1 && in.in_valid) regs_.held = word;
         if (en2) {
-            for (int k = 0; k < lookups_; ++k) prom_[k] = table.cos(address(q.held, k));
+            const FormulaModel::Lookups addr = addresses(q.held);
+            for (int k = 0; k < lookups_; ++k) prom_[k] = table.cos(addr[k]);
         }
         if (en3 && q.valid2) regs_.cos = prom;
     } else {
@@ -122,7 +123,7 @@ void StudyCycleModel::step(const BlockInputs& in) {
             regs_.set_valid = q.rd_valid && q.rd_idx == last;
             if (q.rd_valid) regs_.cos[q.rd_idx] = prom[0];
             if (issue) regs_.phase = q.phase == last ? 0 : q.phase + 1;
-            prom_[0] = table.cos(address(q.held, static_cast<int>(q.phase)));
+            prom_[0] = table.cos(addresses(q.held)[q.phase]);
         }
         if (last_issue) regs_.busy = false;
         if (in.in_valid && ready) {

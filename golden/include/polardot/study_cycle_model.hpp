@@ -55,8 +55,8 @@ public:
     int clocks_per_result() const { return one_prom_ ? lookups_ : 1; }
 
 private:
-    bool take(bool out_ready) const;                         // the arithmetic takes cos_q this edge
-    std::uint32_t address(std::uint64_t held, int k) const;  // angle code of lookup k
+    bool take(bool out_ready) const;  // the arithmetic takes cos_q this edge
+    FormulaModel::Lookups addresses(std::uint64_t held) const;  // angle codes of the lookups
 
     std::shared_ptr<const FormulaModel> own_formula_;  // the pipe's, when made here
     const FormulaModel& formula_;
