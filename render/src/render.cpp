@@ -7,12 +7,12 @@
 #include <optional>
 #include <stdexcept>
 
-#include "polardot/angles.hpp"
-#include "polardot/reference.hpp"
 #include "harness/block_dut.hpp"
 #include "harness/block_models.hpp"
-#include "harness/study_dut.hpp"
 #include "harness/stream.hpp"
+#include "harness/study_dut.hpp"
+#include "polardot/angles.hpp"
+#include "polardot/reference.hpp"
 
 namespace polardot::render {
 
@@ -148,7 +148,8 @@ std::vector<double> dots(Engine engine, const std::vector<AngleVector>& pairs, R
         out.push_back(dot * lsb);
         if (progress && out.size() % step == 0) progress(out.size(), pairs.size());
     };
-    const auto report = sim::run_stream(dut, golden,
+    const auto report = sim::run_stream(
+        dut, golden,
         [&](AngleVector& v) {
             if (next == pairs.size()) return false;
             v = pairs[next++];

@@ -18,11 +18,11 @@
 #include <stdexcept>
 #include <vector>
 
-#include "polardot/golden.hpp"
-#include "polardot/reference.hpp"
 #include "bench/bench_figure.hpp"
 #include "harness/block_dut.hpp"
 #include "harness/drive.hpp"
+#include "polardot/golden.hpp"
+#include "polardot/reference.hpp"
 
 namespace polardot::sim {
 
@@ -75,7 +75,8 @@ private:
 // Runs the vectors through the block with no checking; returns the
 // fingerprint of the results in output order.
 template <class Dut>
-std::uint64_t bare_loop(Dut& dut, const std::vector<AngleVector>& vectors, bool four_evals = false) {
+std::uint64_t bare_loop(Dut& dut, const std::vector<AngleVector>& vectors,
+                        bool four_evals = false) {
     BarePolicy<Dut> policy(dut, vectors, four_evals);
     drive_pins(dut, policy);
     return policy.fingerprint();

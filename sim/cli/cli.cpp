@@ -6,9 +6,10 @@
 #include <iostream>
 #include <optional>
 
+#include "polardot/prom_locate.hpp"
+#include "polardot/tool_cli.hpp"
 #include "vectors/stimulus.hpp"
 #include "vectors/vector_io.hpp"
-#include "polardot/tool_cli.hpp"
 
 namespace polardot::sim {
 
@@ -186,6 +187,29 @@ void RunOutputs::write_summary(const std::string& program, const Widths& widths,
     OutputFile file(summary_path_);
     write_summary_json(file.stream(), program, design_, widths, input, report);
     file.commit();
+}
+
+int sim_tool_main(CLI::App& app, int argc, char** argv, const char* program, const Widths& widths,
+                  const SimRun& run) {
+    SimOptions o;
+    add_sim_options(app, o);
+    if (const int rc = parse_command_line(app, argc, argv, program); rc >= 0) return rc;
+    if (const std::string why = check_sim_options(o); !why.empty()) {
+        std::cerr << program << ": " << why << '\n';
+        return 2;
+    }
+    try {
+        RunInput input;
+        auto vectors = gather_vectors(o, widths, program, &input.units);
+        // PROM1's table, found and checked before anything runs.
+        set_prom_dir(o.prom_dir);
+        input.prom_table = prom_table(widths);
+        RunOutputs files(o);
+        return run(o, std::move(vectors), files, input);
+    } catch (const std::exception& e) {
+        std::cerr << program << ": " << e.what() << '\n';
+        return 2;
+    }
 }
 
 }  // namespace polardot::sim

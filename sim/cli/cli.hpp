@@ -6,17 +6,18 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "cli/summary.hpp"
+#include "harness/stream.hpp"
+#include "harness/trace_window.hpp"
 #include "polardot/golden.hpp"
 #include "polardot/output_file.hpp"
 #include "vectors/stimulus.hpp"
-#include "harness/stream.hpp"
-#include "harness/trace_window.hpp"
-#include "cli/summary.hpp"
 
 namespace polardot::sim {
 
@@ -44,6 +45,18 @@ struct SimOptions {
 };
 
 void add_sim_options(CLI::App& app, SimOptions& o);
+
+class RunOutputs;
+
+// One run of the chosen design: (options, vectors, outputs, what was read)
+// -> exit status.  The tool picks the model class for the design and trace.
+using SimRun =
+    std::function<int(const SimOptions&, std::vector<AngleVector>, RunOutputs&, const RunInput&)>;
+// The main of polardot-sim and polardot-sim-sc: options, their checks, every
+// vector read and PROM1's table found before anything runs, then run();
+// every error is "PROGRAM: why" with status 2.
+int sim_tool_main(CLI::App& app, int argc, char** argv, const char* program, const Widths& widths,
+                  const SimRun& run);
 
 // Checks across options after parsing; returns a message, empty when fine.
 std::string check_sim_options(const SimOptions& o);

@@ -7,14 +7,14 @@
 #include <string>
 #include <vector>
 
-#include "polardot/fig2_cycle_model.hpp"
-#include "polardot/golden.hpp"
-#include "polardot/prom_locate.hpp"
 #include "cli/cli.hpp"
+#include "cli/summary.hpp"
 #include "harness/block_dut.hpp"
 #include "harness/block_models.hpp"
 #include "harness/stream.hpp"
-#include "cli/summary.hpp"
+#include "polardot/fig2_cycle_model.hpp"
+#include "polardot/golden.hpp"
+#include "polardot/prom_locate.hpp"
 #include "polardot/tool_cli.hpp"
 
 namespace {
@@ -53,36 +53,20 @@ int main(int argc, char** argv) {
         "register\nagainst the cycle model on every clock.\n"
         "The summary goes to standard error; the exit status is 0 only when every result "
         "matched,\n1 on a mismatch, 2 on bad input or options or a missing or wrong PROM table."};
-    polardot::sim::SimOptions o;
-    polardot::sim::add_sim_options(app, o);
-    if (const int rc = polardot::parse_command_line(app, argc, argv, "polardot-sim"); rc >= 0) {
-        return rc;
-    }
-    if (const std::string why = polardot::sim::check_sim_options(o); !why.empty()) {
-        std::cerr << "polardot-sim: " << why << '\n';
-        return 2;
-    }
-    try {
-        polardot::sim::RunInput input;
-        auto vectors = polardot::sim::gather_vectors(o, kWidths, "polardot-sim", &input.units);
-        // PROM1's table, found and checked before anything runs.
-        polardot::set_prom_dir(o.prom_dir);
-        input.prom_table = polardot::prom_table(kWidths);
-        polardot::sim::RunOutputs files(o);
-        using namespace polardot::sim;
-        const bool fst = !o.fst.empty();
-        if (o.design == "pipe") {
-            return fst ? run<PipeDesign, PipeModel_a12_c12_fst, FstTrace>(o, std::move(vectors),
-                                                                          files, input)
-                       : run<PipeDesign, PipeModel_a12_c12, VcdTrace>(o, std::move(vectors), files,
-                                                                      input);
-        }
-        return fst ? run<Fig2Design, Fig2Model_a12_c12_fst, FstTrace>(o, std::move(vectors), files,
-                                                                      input)
-                   : run<Fig2Design, Fig2Model_a12_c12, VcdTrace>(o, std::move(vectors), files,
-                                                                  input);
-    } catch (const std::exception& e) {
-        std::cerr << "polardot-sim: " << e.what() << '\n';
-        return 2;
-    }
+    using namespace polardot::sim;
+    return sim_tool_main(app, argc, argv, "polardot-sim", kWidths,
+                         [](const SimOptions& o, std::vector<polardot::AngleVector> vectors,
+                            RunOutputs& files, const RunInput& input) {
+                             const bool fst = !o.fst.empty();
+                             if (o.design == "pipe") {
+                                 return fst ? run<PipeDesign, PipeModel_a12_c12_fst, FstTrace>(
+                                                  o, std::move(vectors), files, input)
+                                            : run<PipeDesign, PipeModel_a12_c12, VcdTrace>(
+                                                  o, std::move(vectors), files, input);
+                             }
+                             return fst ? run<Fig2Design, Fig2Model_a12_c12_fst, FstTrace>(
+                                              o, std::move(vectors), files, input)
+                                        : run<Fig2Design, Fig2Model_a12_c12, VcdTrace>(
+                                              o, std::move(vectors), files, input);
+                         });
 }

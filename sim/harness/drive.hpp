@@ -58,8 +58,8 @@ public:
     std::string check(bool out_valid, bool out_ready, std::int32_t dot) {
         std::string broken;
         if (held_ && (!out_valid || dot != held_dot_)) {
-            broken = "output changed while stalled (valid " + std::to_string(out_valid) +
-                     ", dot " + std::to_string(held_dot_) + " -> " + std::to_string(dot) + ")";
+            broken = "output changed while stalled (valid " + std::to_string(out_valid) + ", dot " +
+                     std::to_string(held_dot_) + " -> " + std::to_string(dot) + ")";
         }
         held_ = out_valid && !out_ready;
         held_dot_ = dot;

@@ -16,10 +16,10 @@
 #include <sstream>
 #include <string>
 
-#include "polardot/fig2_cycle_model.hpp"
-#include "polardot/golden.hpp"
 #include "check/scoreboard.hpp"
 #include "harness/drive.hpp"
+#include "polardot/fig2_cycle_model.hpp"
+#include "polardot/golden.hpp"
 #include "vectors/stimulus.hpp"
 
 namespace polardot::sim {

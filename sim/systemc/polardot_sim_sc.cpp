@@ -9,14 +9,14 @@
 #include <iostream>
 #include <systemc>
 
+#include "cli/cli.hpp"
+#include "cli/summary.hpp"
 #include "polardot/fig2_cycle_model.hpp"
 #include "polardot/golden.hpp"
 #include "polardot/prom_locate.hpp"
-#include "cli/cli.hpp"
+#include "polardot/tool_cli.hpp"
 #include "systemc/sc_bench.hpp"
 #include "systemc/sc_models.hpp"
-#include "cli/summary.hpp"
-#include "polardot/tool_cli.hpp"
 
 namespace {
 
@@ -64,36 +64,20 @@ int sc_main(int argc, char** argv) {
         "polardot-sim-sc: the SystemC bench of the blocks (ANGLE_W=12, COS_W=12).\n"
         "Same options as polardot-sim; the block is Verilator's SystemC build under an "
         "sc_clock,\nwith a driver and a monitor thread and the same scoreboard."};
-    polardot::sim::SimOptions o;
-    polardot::sim::add_sim_options(app, o);
-    if (const int rc = polardot::parse_command_line(app, argc, argv, "polardot-sim-sc"); rc >= 0) {
-        return rc;
-    }
-    if (const std::string why = polardot::sim::check_sim_options(o); !why.empty()) {
-        std::cerr << "polardot-sim-sc: " << why << '\n';
-        return 2;
-    }
-    try {
-        polardot::sim::RunInput input;
-        auto vectors = polardot::sim::gather_vectors(o, kWidths, "polardot-sim-sc", &input.units);
-        // PROM1's table, found and checked before anything runs.
-        polardot::set_prom_dir(o.prom_dir);
-        input.prom_table = polardot::prom_table(kWidths);
-        polardot::sim::RunOutputs files(o);
-        using namespace polardot::sim;
-        const bool fst = !o.fst.empty();
-        if (o.design == "pipe") {
-            return fst ? run<PipeDesign, PipeScModel_a12_c12_fst, FstTrace>(o, std::move(vectors),
-                                                                            files, input)
-                       : run<PipeDesign, PipeScModel_a12_c12, VcdTrace>(o, std::move(vectors),
-                                                                        files, input);
-        }
-        return fst ? run<Fig2Design, Fig2ScModel_a12_c12_fst, FstTrace>(o, std::move(vectors),
-                                                                        files, input)
-                   : run<Fig2Design, Fig2ScModel_a12_c12, VcdTrace>(o, std::move(vectors), files,
-                                                                    input);
-    } catch (const std::exception& e) {
-        std::cerr << "polardot-sim-sc: " << e.what() << '\n';
-        return 2;
-    }
+    using namespace polardot::sim;
+    return sim_tool_main(app, argc, argv, "polardot-sim-sc", kWidths,
+                         [](const SimOptions& o, std::vector<polardot::AngleVector> vectors,
+                            RunOutputs& files, const RunInput& input) {
+                             const bool fst = !o.fst.empty();
+                             if (o.design == "pipe") {
+                                 return fst ? run<PipeDesign, PipeScModel_a12_c12_fst, FstTrace>(
+                                                  o, std::move(vectors), files, input)
+                                            : run<PipeDesign, PipeScModel_a12_c12, VcdTrace>(
+                                                  o, std::move(vectors), files, input);
+                             }
+                             return fst ? run<Fig2Design, Fig2ScModel_a12_c12_fst, FstTrace>(
+                                              o, std::move(vectors), files, input)
+                                        : run<Fig2Design, Fig2ScModel_a12_c12, VcdTrace>(
+                                              o, std::move(vectors), files, input);
+                         });
 }

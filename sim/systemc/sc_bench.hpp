@@ -17,14 +17,14 @@
 #include <memory>
 #include <string>
 
-#include "polardot/fig2_cycle_model.hpp"
-#include "polardot/golden.hpp"
+#include "check/scoreboard.hpp"
 #include "harness/block_dut.hpp"
 #include "harness/drive.hpp"
 #include "harness/harness.hpp"
-#include "check/scoreboard.hpp"
-#include "vectors/stimulus.hpp"
 #include "harness/stream.hpp"
+#include "polardot/fig2_cycle_model.hpp"
+#include "polardot/golden.hpp"
+#include "vectors/stimulus.hpp"
 
 namespace polardot::sim {
 

@@ -16,8 +16,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "polardot/output_file.hpp"
 #include "polardot/fingerprint.hpp"
+#include "polardot/output_file.hpp"
 #include "vectors/vector_io.hpp"  // format_vector
 
 namespace polardot::sim {

@@ -25,13 +25,13 @@
 #include <thread>
 #include <vector>
 
+#include "bench/bench_loops.hpp"
+#include "check/scoreboard.hpp"
+#include "harness/block_models.hpp"
 #include "polardot/output_file.hpp"
 #include "polardot/prom_locate.hpp"
-#include "bench/bench_loops.hpp"
-#include "verify/exhaustive.hpp"
-#include "harness/block_models.hpp"
-#include "check/scoreboard.hpp"
 #include "polardot/tool_cli.hpp"
+#include "verify/exhaustive.hpp"
 
 namespace {
 
@@ -167,12 +167,12 @@ void sum3_test(const VerifyOptions& o) {
 
 // What a shard has on record and what it runs now.
 struct ShardPlan {
-    std::uint64_t total = 0;        // units in the shard
-    std::size_t on_record = 0;      // finished before this run
-    std::uint64_t mismatches = 0;   // in the records so far
+    std::uint64_t total = 0;          // units in the shard
+    std::size_t on_record = 0;        // finished before this run
+    std::uint64_t mismatches = 0;     // in the records so far
     std::vector<std::uint32_t> todo;  // to run now (--max-units caps it)
-    std::size_t pending_all = 0;    // not on record, cap or not
-    bool resumed = false;           // some units were on record
+    std::size_t pending_all = 0;      // not on record, cap or not
+    bool resumed = false;             // some units were on record
 };
 
 ShardPlan plan_shard(const VerifyOptions& o) {

@@ -16,11 +16,11 @@
 #include <string>
 #include <vector>
 
-#include "polardot/fig2_cycle_model.hpp"
 #include "check/scoreboard.hpp"
-#include "vectors/stimulus.hpp"
+#include "polardot/fig2_cycle_model.hpp"
 #include "tb_common.hpp"
 #include "vcd_reader.hpp"
+#include "vectors/stimulus.hpp"
 
 using namespace polardot;
 using polardot::tb::VcdReader;
@@ -196,7 +196,8 @@ TEST_CASE("VCD of the pipe: its names and widths at its own scope, and what they
     check_pipe_results(vcd, codes);
 }
 
-TEST_CASE("VCD: paper names, and dot_q at the documented clock equals polardot-sim's output", "[wave]") {
+TEST_CASE("VCD: paper names, and dot_q at the documented clock equals polardot-sim's output",
+          "[wave]") {
     Dir d;
     const auto codes = simulate(d, POLARDOT_SIM_EXE, "--vcd '" + (d / "run.vcd") + "'");
     const VcdReader vcd(d / "run.vcd");

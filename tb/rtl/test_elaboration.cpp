@@ -281,11 +281,13 @@ TEST_CASE("the RTL's ranges of ANGLE_W and COS_W are the golden model's", "[elab
     CHECK_THROWS(Widths{12, Widths::kMaxCosW + 1}.validate());
 }
 
-TEST_CASE("verilator rejects every out-of-range parameter and an empty PROM_FILE, naming it", "[elab]") {
+TEST_CASE("verilator rejects every out-of-range parameter and an empty PROM_FILE, naming it",
+          "[elab]") {
     check_rejects(verilator, "verilator", true, nullptr);
 }
 
-TEST_CASE("icarus rejects every out-of-range parameter and an empty PROM_FILE at time 0", "[elab]") {
+TEST_CASE("icarus rejects every out-of-range parameter and an empty PROM_FILE at time 0",
+          "[elab]") {
     // A width of 0 on the shell's generic WIDTH/IN_W: Icarus stops the
     // compile itself ("Concatenation repeat may not be zero") before any
     // check can run; non-zero status all the same (checked here).
@@ -406,7 +408,8 @@ TEST_CASE("each tool accepts the supported extremes", "[elab]") {
 }
 
 TEST_CASE(
-    "a missing PROM table stops each tool, naming the file, and +polardot_prom= loads another", "[elab]") {
+    "a missing PROM table stops each tool, naming the file, and +polardot_prom= loads another",
+    "[elab]") {
     TempDir dir;
     const std::string table = dir.path + "/table.hex";  // MEM_FILE of the builds below
     const std::string other = dir.path + "/other.hex";  // given by +polardot_prom=

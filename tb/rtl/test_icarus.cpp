@@ -17,12 +17,12 @@
 #include <string>
 #include <vector>
 
+#include "check/scoreboard.hpp"
 #include "polardot/formulas.hpp"
 #include "polardot/golden.hpp"
-#include "check/scoreboard.hpp"
-#include "vectors/stimulus.hpp"
 #include "polardot/manifest.hpp"
 #include "tb_common.hpp"
+#include "vectors/stimulus.hpp"
 
 using namespace polardot;
 
@@ -36,7 +36,7 @@ struct IcarusRun {
 // Compile the testbench for one design and run it on the vectors.
 // extra: more vvp plusargs (e.g. "+reset_clocks=5 +poison=...").
 IcarusRun run_icarus(int design, const std::vector<AngleVector>& vectors, std::uint64_t seed,
-               int stall_in, int stall_out, const std::string& extra = "") {
+                     int stall_in, int stall_out, const std::string& extra = "") {
     char tmpl[] = "/tmp/polardot-icarus-XXXXXX";
     const std::string dir = ::mkdtemp(tmpl);
     const std::string rtl = POLARDOT_RTL_DIR;
@@ -52,11 +52,11 @@ IcarusRun run_icarus(int design, const std::vector<AngleVector>& vectors, std::u
             hex << word;
         }
     }
-    const std::string compile =
-        std::string(POLARDOT_IVERILOG) + " -g2005 -s tb_polardot -o '" + dir +
-        "/tb.vvp' -Ptb_polardot.DESIGN=" + std::to_string(design) + " '-Ptb_polardot.PROM_FILE=\"" +
-        rtl + "/prom/polardot_cos_a12_c12.hex\"' " + manifest::kAllFiles + " " +
-        POLARDOT_ICARUS_TB + " > '" + dir + "/compile.log' 2>&1";
+    const std::string compile = std::string(POLARDOT_IVERILOG) + " -g2005 -s tb_polardot -o '" +
+                                dir + "/tb.vvp' -Ptb_polardot.DESIGN=" + std::to_string(design) +
+                                " '-Ptb_polardot.PROM_FILE=\"" + rtl +
+                                "/prom/polardot_cos_a12_c12.hex\"' " + manifest::kAllFiles + " " +
+                                POLARDOT_ICARUS_TB + " > '" + dir + "/compile.log' 2>&1";
     IcarusRun r;
     if (tb::run_shell(compile) != 0) {
         r.log = "iverilog failed:\n" + tb::read_file(dir + "/compile.log");
@@ -128,7 +128,8 @@ TEST_CASE("Icarus: pipe agrees with the golden model under stalls, no X or Z", "
     check_design(1, GoldenModel(Widths{12, 12}), 100000, 1.0);
 }
 
-TEST_CASE("Icarus: the cost study's polar blocks agree with their models under stalls", "[icarus]") {
+TEST_CASE("Icarus: the cost study's polar blocks agree with their models under stalls",
+          "[icarus]") {
     const Widths w{12, 12};
     struct Study {
         int design;
@@ -148,7 +149,8 @@ TEST_CASE("Icarus: the cost study's polar blocks agree with their models under s
 
 TEST_CASE(
     "Icarus: every block takes nothing and offers nothing in reset, and a vector offered then "
-    "never comes out", "[icarus]") {
+    "never comes out",
+    "[icarus]") {
     // rst_n low for 5 edges with in_valid high on a vector whose result differs
     // from every real one's first result; the source drops it when reset ends.
     const Widths w{12, 12};
@@ -171,7 +173,7 @@ TEST_CASE(
             std::snprintf(hex, sizeof hex, "%03x%03x%03x%03x", poison.alpha_n, poison.beta_n,
                           poison.alpha_l, poison.beta_l);
             const IcarusRun r = run_icarus(b.design, vectors, seed, 10, 20,
-                                     std::string("+reset_clocks=5 +poison=") + hex);
+                                           std::string("+reset_clocks=5 +poison=") + hex);
             INFO(r.log);
             const std::regex summary(
                 R"(tb_polardot: design \d+, (\d+) vectors, (\d+) results, \d+ clocks, (\d+) x/z, \d+ hold errors, (\d+) of (\d+) reset clocks ready or valid)");

@@ -22,8 +22,8 @@
 #include <string>
 
 #include "check/scoreboard.hpp"
-#include "vectors/stimulus.hpp"
 #include "systemc/tlm_dot.hpp"
+#include "vectors/stimulus.hpp"
 
 using namespace polardot;
 using namespace polardot::sim;
@@ -41,8 +41,8 @@ struct Initiator : sc_core::sc_module {
     int wrong_results = 0;  // either target differs from the golden model
     int wrong_delays = 0;   // an annotated delay is not the 6-clock latency
     bool time_matches_delays = false;
-    bool length_error_both = false;       // wrong data length on both targets
-    bool byte_enable_error = false;       // byte enables on the golden target
+    bool length_error_both = false;        // wrong data length on both targets
+    bool byte_enable_error = false;        // byte enables on the golden target
     bool out_of_range_error_both = false;  // an angle code out of range, both targets
 
     SC_HAS_PROCESS(Initiator);
@@ -156,4 +156,6 @@ TEST_CASE("an angle code out of range gives TLM_GENERIC_ERROR_RESPONSE on both t
     CHECK(simulation().out_of_range_error_both);
 }
 
-int sc_main(int argc, char** argv) { return Catch::Session().run(argc, argv); }
+int sc_main(int argc, char** argv) {
+    return Catch::Session().run(argc, argv);
+}

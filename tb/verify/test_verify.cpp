@@ -12,8 +12,8 @@
 #include <set>
 #include <string>
 
-#include "verify/exhaustive.hpp"
 #include "tb_common.hpp"
+#include "verify/exhaustive.hpp"
 
 namespace {
 
@@ -277,7 +277,7 @@ TEST_CASE("12/12: the SUM3 test on all 2^24 pairs and two units pass", "[verify]
 TEST_CASE("every bench loop gives the golden model's result stream", "[verify]") {
     const std::string dir = fresh_dir("bench");
     const Run r = run_program(POLARDOT_BENCH_EXE,
-                           "--vectors 20000 --trace-vectors 20000 --reps 2 --trace-dir " + dir);
+                              "--vectors 20000 --trace-vectors 20000 --reps 2 --trace-dir " + dir);
     INFO(r.out);
     REQUIRE(r.status == 0);
     const std::regex line(R"(bench (\S+) +results +(\d+) .* (PASS|FAIL) +fingerprint ([0-9a-f]+))");
