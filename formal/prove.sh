@@ -17,6 +17,10 @@ designs=("$@"); [ ${#designs[@]} -gt 0 ] || designs=(seq pipe)
 out="${POLARDOT_FORMAL_OUT:-$root/build/formal}"
 mkdir -p "$out"
 rtl="$root/rtl"
+# The two blocks' files from rtl/blocks.json, PROM1 replaced by a free one
+# (polardot_rom_free.v stands in for polardot_rom.v).
+files=$( { python3 "$root/scripts/blocks.py" files fig2; python3 "$root/scripts/blocks.py" files pipe; } |
+         sort -u | grep -v '/polardot_rom\.v$' | tr '\n' ' ')
 status=0
 run() {  # design witness
   local design="$1" witness="$2" d=0
@@ -24,7 +28,7 @@ run() {  # design witness
   local log="$out/${design}_witness${witness}.log"
   yosys -q -l "$log" -p "
     read_verilog -formal $root/formal/polardot_rom_free.v
-    read_verilog -defer $rtl/polardot_check.v $rtl/polardot_cos.v $rtl/polardot_pipereg.v $rtl/polardot_mul.v $rtl/polardot_combine.v $rtl/polardot_outstage.v $rtl/polardot_shell.v $rtl/polardot_fig2.v $rtl/polardot_pipe.v
+    read_verilog -defer $files
     read_verilog -defer -formal -sv $root/formal/formal_handshake.sv
     chparam -set DESIGN $d -set WITNESS $witness -set PROM_FILE \"(free: polardot_rom_free.v)\" formal_handshake
     hierarchy -top formal_handshake

@@ -296,7 +296,7 @@ def bench_icarus(build, args, tmp):
              "-Ptb_polardot.DESIGN=%d" % number,
              '-Ptb_polardot.PROM_FILE="%s"' % blocks.prom_table(manifest, "12:12")]
             + blocks.all_sources(manifest)
-            + [os.path.join(ROOT, "tb", "icarus", "tb_polardot.v")])
+            + [os.path.join(ROOT, "tb", "rtl", "icarus", "tb_polardot.v")])
         results = os.path.join(tmp, "icarus_%s.txt" % design)
         rates = []
         for i in range(args.icarus_reps):

@@ -10,7 +10,6 @@
 #include "harness/block_dut.hpp"
 #include "harness/block_models.hpp"
 #include "harness/stream.hpp"
-#include "harness/study_dut.hpp"
 #include "polardot/angles.hpp"
 #include "polardot/reference.hpp"
 

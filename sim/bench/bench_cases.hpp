@@ -36,7 +36,7 @@ BenchFigure bench_bare(const std::string& name, const Widths& widths,
     return time_case(name, vectors.size(), reps, [&](Rep& rep) {
         BlockDut<Model, Design> dut(widths, false);
         rep.start_clock();
-        return bare_loop(dut, vectors, four_evals);
+        return bare_loop(dut, vectors, widths.cos_w, four_evals);
     });
 }
 
@@ -52,7 +52,7 @@ BenchFigure bench_sweep(const std::string& name, const Widths& widths,
         rep.start_clock();
         const SweepResult r = checked_sweep(
             dut, vectors.size(), [&](std::uint64_t i) { return vectors[i]; },
-            [&](const AngleVector& v) { return golden.dot(v); }, &exact);
+            [&](const AngleVector& v) { return golden.dot(v); }, &exact, widths.cos_w);
         rep.passed = r.mismatches == 0 && r.results == vectors.size();
         return r.fingerprint;
     });
@@ -101,12 +101,12 @@ BenchFigure bench_threads(const std::string& name, const Widths& widths,
                     BlockDut<Model, Design> dut(widths, false);
                     const auto i = static_cast<std::size_t>(k);
                     if (!check) {
-                        prints[i] = bare_loop(dut, vectors);
+                        prints[i] = bare_loop(dut, vectors, widths.cos_w);
                         return;
                     }
                     const SweepResult r = checked_sweep(
                         dut, vectors.size(), [&](std::uint64_t j) { return vectors[j]; },
-                        [&](const AngleVector& v) { return golden.dot(v); }, &exact);
+                        [&](const AngleVector& v) { return golden.dot(v); }, &exact, widths.cos_w);
                     prints[i] = r.fingerprint;
                     ok[i] = r.mismatches == 0 ? 1 : 0;
                 });

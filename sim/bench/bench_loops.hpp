@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: Apache-2.0
-// The loops polardot-bench times and polardot-verify runs.
-//
-// Both are drive_pins (sim/harness/drive.hpp) with a policy:
+// The loops polardot-bench times and polardot-verify runs, written out by
+// hand rather than as policies of drive_pins (sim/harness/drive.hpp): as
+// policies they ran 14% (bare) and 21% (sweep) slower, see there.
 //
 // bare_loop: the practical limit of a Verilated block, with nothing but the
 // pins driven (input always valid, output always ready) and the results
 // folded into a checksum so the compiler cannot drop them.
 //
-// checked_sweep: the same drive with every result compared bit for bit
+// StreamChecker: the same drive with every result compared bit for bit
 // against an expectation queued when its vector was taken (a ring, since
 // with output always ready no more than the block's depth is in flight).
 // polardot-verify's exhaustive sweep is this, on every input.
@@ -18,68 +18,54 @@
 #include <stdexcept>
 #include <vector>
 
-#include "bench/bench_figure.hpp"
-#include "harness/block_dut.hpp"
-#include "harness/drive.hpp"
 #include "polardot/golden.hpp"
 #include "polardot/reference.hpp"
+#include "bench/bench_figure.hpp"
+#include "harness/block_dut.hpp"
 
 namespace polardot::sim {
 
-// The pins of a clock with the output always ready: the vector, offered or not.
-inline BlockInputs offered(const AngleVector& v, bool offer) {
-    BlockInputs in;
-    in.vector = v;
-    in.in_valid = offer;
-    in.out_ready = true;
-    return in;
+// Puts a vector on the input pins, valid when `offer` (the loops below keep
+// the output always ready).
+template <class Top>
+void drive_input(Top& t, const AngleVector& v, bool offer) {
+    t.alpha_n_i = v.alpha_n;
+    t.beta_n_i = v.beta_n;
+    t.alpha_l_i = v.alpha_l;
+    t.beta_l_i = v.beta_l;
+    t.in_valid_i = offer ? 1 : 0;
 }
 
-// drive_pins policy of bare_loop: offer each vector until taken, fold every
-// result into the fingerprint.  With four_evals, each clock costs the four
-// evaluations the harness used to spend (a settle the edge repeated, and one
-// after the falling edge), for the bench to show what the two-evaluation
-// clock saves.
-template <class Dut>
-class BarePolicy {
-public:
-    BarePolicy(Dut& dut, const std::vector<AngleVector>& vectors, bool four_evals)
-        : dut_(dut), vectors_(vectors), four_evals_(four_evals) {}
-    bool more() const { return done_ < vectors_.size(); }
-    BlockInputs inputs() const {
-        const bool offer = next_ < vectors_.size();
-        return offered(offer ? vectors_[next_] : AngleVector{}, offer);
-    }
-    void sample(const BlockInputs& in, const PinSample& pins) {
-        if (in.in_valid && pins.in_ready) ++next_;
-        if (pins.out_valid) {
-            fp_.add(pins.dot);
-            ++done_;
-        }
-        if (four_evals_) dut_.eval();
-    }
-    void edge(const BlockInputs&, const PinSample&) {
-        if (four_evals_) dut_.eval();
-    }
-    std::uint64_t fingerprint() const { return fp_.value(); }
-
-private:
-    Dut& dut_;
-    const std::vector<AngleVector>& vectors_;
-    const bool four_evals_;
-    std::size_t next_ = 0;
-    std::size_t done_ = 0;
-    Fingerprint fp_;
-};
-
 // Runs the vectors through the block with no checking; returns the
-// fingerprint of the results in output order.
+// fingerprint of the results in output order.  With four_evals, each clock
+// costs the four evaluations the harness used to spend (a settle the edge
+// repeated, and one after the falling edge), for the bench to show what
+// the two-evaluation clock saves.
 template <class Dut>
-std::uint64_t bare_loop(Dut& dut, const std::vector<AngleVector>& vectors,
+std::uint64_t bare_loop(Dut& dut, const std::vector<AngleVector>& vectors, int cos_w,
                         bool four_evals = false) {
-    BarePolicy<Dut> policy(dut, vectors, four_evals);
-    drive_pins(dut, policy);
-    return policy.fingerprint();
+    auto& h = dut.harness();
+    auto& t = h.top();
+    const std::size_t n = vectors.size();
+    std::size_t next = 0;
+    std::size_t done = 0;
+    Fingerprint fp;
+    t.rst_ni = 1;
+    t.out_ready_i = 1;
+    while (done < n) {
+        const bool offer = next < n;
+        drive_input(t, offer ? vectors[next] : AngleVector{}, offer);
+        h.eval();
+        if (offer && t.in_ready_o) ++next;
+        if (t.out_valid_o) {
+            fp.add(sign_extend(t.dot_o, cos_w + 2));
+            ++done;
+        }
+        if (four_evals) h.eval();
+        h.tick_settled();
+        if (four_evals) h.eval();
+    }
+    return fp.value();
 }
 
 // Expected results in flight, oldest first.
@@ -131,115 +117,83 @@ struct SweepResult {
 struct NoProbeAfterEdge {
     void operator()(const AngleVector&) const {}
 };
-// drive_pins policy of checked_sweep.
-template <class VectorAt, class Expect, class AfterEdge>
-class SweepPolicy {
-public:
-    SweepPolicy(std::uint64_t count, VectorAt& vector_at, Expect& expect, const ExactTable* exact,
-                AfterEdge& after_edge, std::uint64_t idle_limit)
-        : count_(count),
-          vector_at_(vector_at),
-          expect_(expect),
-          exact_(exact),
-          after_edge_(after_edge),
-          idle_limit_(idle_limit),
-          v_(count ? vector_at(0) : AngleVector{}) {}
-
-    bool more() const { return !stop_ && (r_.vectors < count_ || !ring_.empty()); }
-    BlockInputs inputs() const { return offered(v_, r_.vectors < count_); }
-
-    void sample(const BlockInputs& in, const PinSample& pins) {
-        progress_ = false;
-        if (pins.out_valid) {
-            fp_.add(pins.dot);
-            ++r_.results;
-            if (ring_.empty()) {
-                note_bad(AngleVector{}, pins.dot, 0);  // spurious
-            } else {
-                const InFlight f = ring_.pop();
-                if (pins.dot != f.want) note_bad(f.vector, pins.dot, f.want);
-                if (exact_) {
-                    const double e = exact_->error_lsb(f.vector, pins.dot);
-                    if (e > r_.worst_lsb) {
-                        r_.worst_lsb = e;
-                        r_.worst_vector = f.vector;
-                    }
-                }
-            }
-            progress_ = true;
-        }
-        took_ = in.in_valid && pins.in_ready;
-        if (took_) {
-            ring_.push({v_, expect_(v_)});
-            progress_ = true;
-        }
-    }
-
-    void edge(const BlockInputs&, const PinSample&) {
-        if (took_) {
-            after_edge_(v_);
-            ++r_.vectors;
-            if (r_.vectors < count_) v_ = vector_at_(r_.vectors);
-        }
-        ++r_.clocks;
-        idle_ = progress_ ? 0 : idle_ + 1;
-        if (idle_ > idle_limit_) {
-            while (!ring_.empty()) {
-                const InFlight f = ring_.pop();
-                note_bad(f.vector, 0, f.want);  // lost
-            }
-            stop_ = true;
-        }
-    }
-
-    SweepResult result() {
-        // Vectors the block never took count as mismatches too.
-        if (r_.vectors < count_) {
-            const AngleVector untaken = vector_at_(r_.vectors);
-            note_bad(untaken, 0, expect_(untaken));
-            r_.mismatches += count_ - r_.vectors - 1;
-        }
-        r_.fingerprint = fp_.value();
-        return r_;
-    }
-
-private:
+template <class Dut, class VectorAt, class Expect, class AfterEdge = NoProbeAfterEdge>
+SweepResult checked_sweep(Dut& dut, std::uint64_t count, VectorAt vector_at, Expect expect,
+                          const ExactTable* exact, int cos_w, AfterEdge after_edge = {},
+                          std::uint64_t idle_limit = 64) {
     struct InFlight {
         AngleVector vector;
         std::int32_t want;
     };
-    void note_bad(const AngleVector& bad, std::int32_t got, std::int32_t want) {
-        if (r_.mismatches++ == 0) {
-            r_.first_bad = bad;
-            r_.first_got = got;
-            r_.first_want = want;
+    ResultRing<InFlight> ring;
+    auto& h = dut.harness();
+    auto& t = h.top();
+    SweepResult r;
+    Fingerprint fp;
+    std::uint64_t idle = 0;
+    AngleVector v = count ? vector_at(0) : AngleVector{};
+    auto note_bad = [&](const AngleVector& bad, std::int32_t got, std::int32_t want) {
+        if (r.mismatches++ == 0) {
+            r.first_bad = bad;
+            r.first_got = got;
+            r.first_want = want;
+        }
+    };
+    t.rst_ni = 1;
+    t.out_ready_i = 1;
+    while (r.vectors < count || !ring.empty()) {
+        const bool offer = r.vectors < count;
+        drive_input(t, v, offer);
+        h.eval();
+        bool progress = false;
+        if (t.out_valid_o) {
+            const std::int32_t got = sign_extend(t.dot_o, cos_w + 2);
+            fp.add(got);
+            ++r.results;
+            if (ring.empty()) {
+                note_bad(AngleVector{}, got, 0);  // spurious
+            } else {
+                const InFlight f = ring.pop();
+                if (got != f.want) note_bad(f.vector, got, f.want);
+                if (exact) {
+                    const double e = exact->error_lsb(f.vector, got);
+                    if (e > r.worst_lsb) {
+                        r.worst_lsb = e;
+                        r.worst_vector = f.vector;
+                    }
+                }
+            }
+            progress = true;
+        }
+        const bool took = offer && t.in_ready_o;
+        if (took) {
+            ring.push({v, expect(v)});
+            progress = true;
+        }
+        h.tick_settled();
+        if (took) {
+            after_edge(v);
+            ++r.vectors;
+            if (r.vectors < count) v = vector_at(r.vectors);
+        }
+        ++r.clocks;
+        idle = progress ? 0 : idle + 1;
+        if (idle > idle_limit) {
+            while (!ring.empty()) {
+                const InFlight f = ring.pop();
+                note_bad(f.vector, 0, f.want);  // lost
+            }
+            break;
         }
     }
-
-    const std::uint64_t count_;
-    VectorAt& vector_at_;
-    Expect& expect_;
-    const ExactTable* exact_;
-    AfterEdge& after_edge_;
-    const std::uint64_t idle_limit_;
-    AngleVector v_;
-    ResultRing<InFlight> ring_;
-    SweepResult r_;
-    Fingerprint fp_;
-    std::uint64_t idle_ = 0;
-    bool progress_ = false;
-    bool took_ = false;
-    bool stop_ = false;
-};
-
-template <class Dut, class VectorAt, class Expect, class AfterEdge = NoProbeAfterEdge>
-SweepResult checked_sweep(Dut& dut, std::uint64_t count, VectorAt vector_at, Expect expect,
-                          const ExactTable* exact, AfterEdge after_edge = {},
-                          std::uint64_t idle_limit = 64) {
-    SweepPolicy<VectorAt, Expect, AfterEdge> policy(count, vector_at, expect, exact, after_edge,
-                                                    idle_limit);
-    drive_pins(dut, policy);
-    return policy.result();
+    // Vectors the block never took count as mismatches too.
+    if (r.vectors < count) {
+        const AngleVector untaken = vector_at(r.vectors);
+        note_bad(untaken, 0, expect(untaken));
+        r.mismatches += count - r.vectors - 1;
+    }
+    r.fingerprint = fp.value();
+    return r;
 }
 
 }  // namespace polardot::sim

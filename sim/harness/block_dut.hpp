@@ -15,6 +15,7 @@
 #include "polardot/prom_locate.hpp"
 #include "harness/harness.hpp"
 #include "harness/shell_probe.hpp"
+#include "harness/verilated_bits.hpp"
 #include "polardot/study_cycle_model.hpp"
 
 namespace polardot::sim {
@@ -76,6 +77,16 @@ struct PipeDesign {
     template <class Root>
     static Registers read(const Root& r, const Widths& w) {
         return Probe::read(r, w);
+    }
+};
+
+// A Design that reads no register: the block is checked by its results
+// alone (no cycle model).
+struct NoProbe {
+    using Registers = Fig2Registers;
+    template <class Root>
+    static Registers read(const Root&, const Widths&) {
+        return {};
     }
 };
 

@@ -1,12 +1,17 @@
 // SPDX-License-Identifier: Apache-2.0
 // drive_pins: the one loop that drives a block's pins, clock by clock.
 //
-// Every C++ driver of a Verilated block is this loop with a policy: the
-// checked stream of polardot-sim and the tests (run_stream, stalls, reset,
-// scoreboard, cycle model), the bench's bare loop, the exhaustive sweep
-// (checked_sweep) and the cycle-accurate TLM target (one transaction).  The
-// SystemC bench drives the same pins from sc_clock threads instead, and
-// shares the protocol checks below (HandshakeChecks).
+// The checked stream of polardot-sim and the tests (run_stream: stalls,
+// reset, scoreboard, cycle model) and the cycle-accurate TLM target (one
+// transaction) are this loop with a policy.  The SystemC bench drives the
+// same pins from sc_clock threads instead, and shares the protocol checks
+// below (HandshakeChecks).  Two loops stay written out, in
+// sim/bench/bench_loops.hpp, because they are what the bench measures: the
+// bare loop and the exhaustive sweep ran 14% and 21% slower as policies of
+// drive_pins (Fig. 2 block, polardot-bench --only bare sweep, 2026-12-15:
+// 3.43e6 against 3.97e6 and 3.02e6 against 3.84e6 results/s), the policy's
+// state living in memory across each eval() where the hand loop keeps it
+// in registers.
 //
 // A clock: the policy chooses the pins, the block settles (eval), the
 // policy reads what the block shows before the edge, the rising edge, and

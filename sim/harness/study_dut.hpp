@@ -6,7 +6,7 @@
 //
 // Probe reads the shell's registers (StudyRegisters) from the Verilated
 // root structure, for the cycle model (StudyCycleModel) to compare every
-// clock; NoProbe reads nothing.
+// clock (NoProbe, in block_dut.hpp, reads nothing).
 #pragma once
 
 #include <cstdint>
@@ -19,14 +19,6 @@
 #include "polardot/study_cycle_model.hpp"
 
 namespace polardot::sim {
-
-struct NoProbe {
-    using Registers = Fig2Registers;
-    template <class Root>
-    static Registers read(const Root&, const Widths&) {
-        return {};
-    }
-};
 
 // The shell probes of the polar study blocks (sim/harness/shell_probe.hpp):
 // every formula is polardot_polar, its shell at polardot_polar.u_shell;

@@ -84,7 +84,7 @@ Sum3Record run_sum3(const VerifyOptions& o) {
             const auto bl = static_cast<std::uint32_t>(i) & m;
             return AngleVector{(bn * 5U + bl) & m, bn, (bl * 3U + 7U) & m, bl};
         },
-        [&](const AngleVector& v) { return golden.dot(v); }, nullptr,
+        [&](const AngleVector& v) { return golden.dot(v); }, nullptr, w.cos_w,
         [&](const AngleVector& v) {
             // Stage 1 now holds v: the wire must be its difference.
             const std::uint32_t want = (v.beta_n - v.beta_l) & m;
@@ -119,7 +119,7 @@ UnitRecord run_unit(const VerifyOptions& o, const GoldenModel& golden, const Exa
             const std::int32_t want = golden.dot(v);
             return fault && v == first ? want + 1 : want;  // --inject-fault: a wrong expectation
         },
-        &exact);
+        &exact, w.cos_w);
     UnitRecord rec;
     rec.unit = unit;
     rec.vectors = vectors_per_unit(w);  // taken or not: the untaken count as mismatches
