@@ -623,6 +623,7 @@ void check_figure(const JsonValue& f, const TextFigure& t, std::size_t reps) {
     const auto& rates = f.at("rates").items;
     REQUIRE(rates.size() == reps);
     std::vector<double> r;
+    r.reserve(rates.size());
     for (const JsonValue& v : rates) r.push_back(v.number);
     std::sort(r.begin(), r.end());
     CHECK(f.at("min").number == r.front());
