@@ -39,7 +39,10 @@ int run(const polardot::sim::SimOptions& o, std::vector<polardot::AngleVector> v
     }
     const auto t0 = std::chrono::steady_clock::now();
     sc_core::sc_start();
-    bench.check_writes();
+    if (!bench.write_error().empty()) {
+        std::cerr << "polardot-sim-sc: " << bench.write_error() << '\n';
+        return 2;
+    }
     auto report = bench.report();
     report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     bench.close_trace();

@@ -103,6 +103,13 @@ public:
     void check_writes() const {
         if (!write_error_.empty()) throw WriteError(write_error_);
     }
+    // The write that failed during the run ("" if none), for a caller that
+    // reports it without throwing: an exception thrown after sc_start() has
+    // switched stacks is one AddressSanitizer cannot follow (it reports a
+    // false stack-buffer-overflow; google/sanitizers#189).
+    const std::string& write_error() const {
+        return write_error_;
+    }
 
     StreamReport report() const {
         StreamReport r = report_;
