@@ -49,62 +49,31 @@ module tb_polardot;
 
 `define POLARDOT_COMMA ,
 
-  generate
-    if (DESIGN == 0) begin : g_seq
-      polardot_fig2 #(
-          .ANGLE_W(ANGLE_W),
-          .COS_W(COS_W),
-          .PROM_FILE(PROM_FILE)
-      ) u_dut (
-          .clk_i(clk),
-          .rst_ni(rst_n),
-          .in_valid_i(in_valid),
-          .in_ready_o(in_ready),
-          .alpha_n_i(alpha_n),
-          .beta_n_i(beta_n),
-          .alpha_l_i(alpha_l),
-          .beta_l_i(beta_l),
-          .out_valid_o(out_valid),
-          .out_ready_i(out_ready),
-          .dot_o(dot)
-      );
-    end else if (DESIGN >= 2) begin : g_study
-`define POLARDOT_STUDY_DUT(NAME, MODULE, PARAMS) \
+// One instance of the block under test: every block has the same pins.
+`define POLARDOT_DUT(NAME, MODULE, PARAMS) \
       if (1) begin : NAME \
         MODULE #(.ANGLE_W(ANGLE_W), .COS_W(COS_W), .PROM_FILE(PROM_FILE) PARAMS) u_dut ( \
             .clk_i(clk), .rst_ni(rst_n), .in_valid_i(in_valid), .in_ready_o(in_ready), \
             .alpha_n_i(alpha_n), .beta_n_i(beta_n), .alpha_l_i(alpha_l), .beta_l_i(beta_l), \
             .out_valid_o(out_valid), .out_ready_i(out_ready), .dot_o(dot)); \
       end
+  generate
+    if (DESIGN == 0) begin : g_seq
+      `POLARDOT_DUT(g_dut, polardot_fig2, )
+    end else if (DESIGN >= 2) begin : g_study
       if (DESIGN == 2 || DESIGN == 3) begin : g_kim
-        `POLARDOT_STUDY_DUT(g_dut, polardot_polar, `POLARDOT_COMMA .FORMULA(2) `POLARDOT_COMMA .ONE_PROM(DESIGN - 2))
+        `POLARDOT_DUT(g_dut, polardot_polar, `POLARDOT_COMMA .FORMULA(2) `POLARDOT_COMMA .ONE_PROM(DESIGN - 2))
       end else if (DESIGN == 4 || DESIGN == 5) begin : g_ikedo
-        `POLARDOT_STUDY_DUT(g_dut, polardot_polar, `POLARDOT_COMMA .FORMULA(3) `POLARDOT_COMMA .ONE_PROM(DESIGN - 4))
+        `POLARDOT_DUT(g_dut, polardot_polar, `POLARDOT_COMMA .FORMULA(3) `POLARDOT_COMMA .ONE_PROM(DESIGN - 4))
       end else if (DESIGN == 6 || DESIGN == 7) begin : g_pts
-        `POLARDOT_STUDY_DUT(g_dut, polardot_polar, `POLARDOT_COMMA .FORMULA(5) `POLARDOT_COMMA .ONE_PROM(DESIGN - 6))
+        `POLARDOT_DUT(g_dut, polardot_polar, `POLARDOT_COMMA .FORMULA(5) `POLARDOT_COMMA .ONE_PROM(DESIGN - 6))
       end else if (DESIGN == 8 || DESIGN == 9) begin : g_paper
-        `POLARDOT_STUDY_DUT(g_dut, polardot_polar, `POLARDOT_COMMA .FORMULA(7) `POLARDOT_COMMA .ONE_PROM(DESIGN - 8))
+        `POLARDOT_DUT(g_dut, polardot_polar, `POLARDOT_COMMA .FORMULA(7) `POLARDOT_COMMA .ONE_PROM(DESIGN - 8))
       end else begin : g_paper_fast
-        `POLARDOT_STUDY_DUT(g_dut, polardot_paper_fast, )
+        `POLARDOT_DUT(g_dut, polardot_paper_fast, )
       end
     end else begin : g_pipe
-      polardot_pipe #(
-          .ANGLE_W(ANGLE_W),
-          .COS_W(COS_W),
-          .PROM_FILE(PROM_FILE)
-      ) u_dut (
-          .clk_i(clk),
-          .rst_ni(rst_n),
-          .in_valid_i(in_valid),
-          .in_ready_o(in_ready),
-          .alpha_n_i(alpha_n),
-          .beta_n_i(beta_n),
-          .alpha_l_i(alpha_l),
-          .beta_l_i(beta_l),
-          .out_valid_o(out_valid),
-          .out_ready_i(out_ready),
-          .dot_o(dot)
-      );
+      `POLARDOT_DUT(g_dut, polardot_pipe, )
     end
   endgenerate
 
