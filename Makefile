@@ -147,14 +147,16 @@ bench: build
 	python3 scripts/bench.py --build $(BUILD) --jobs $(JOBS) --pgo-build $(BUILD)-pgo
 	python3 scripts/docs.py write --build $(BUILD) --only bench-summary
 
-# Every distinct input at 12/12 (docs/performance.md): the SUM3 test, then
-# 4096 units on all cores, each unit's record synced to VERIFY_DIR so that
+# Every distinct input at 12/12 (docs/performance.md) of DESIGN=pipe|fig2:
+# the SUM3 test, then 4096 units on all cores, the first 1/16 of each under
+# back-pressure, each unit's record synced to VERIFY_DIR so that
 # running it again resumes; SHARD=K/N runs one slice.  A whole pass that
 # passes is recorded in docs/verify-exhaustive.json.
-VERIFY_DIR ?= $(BUILD)/verify
+DESIGN ?= pipe
+VERIFY_DIR ?= $(BUILD)/verify-$(DESIGN)
 SHARD ?= 1/1
 verify-exhaustive: build
-	$(BUILD)/polardot-verify --out $(VERIFY_DIR) --shard $(SHARD) --threads $(JOBS)
+	$(BUILD)/polardot-verify --design $(DESIGN) --out $(VERIFY_DIR) --shard $(SHARD) --threads $(JOBS)
 	@if [ "$(SHARD)" = "1/1" ]; then python3 scripts/bench.py --record-verify $(VERIFY_DIR) && \
 	  python3 scripts/docs.py write --build $(BUILD) --only verify-summary; fi
 

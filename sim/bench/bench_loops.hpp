@@ -16,6 +16,7 @@
 #include <array>
 #include <cstdint>
 #include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 #include "polardot/golden.hpp"
@@ -79,6 +80,7 @@ public:
         ++size_;
     }
     bool empty() const { return size_ == 0; }
+    const Expected& front() const { return slots_[head_]; }
     std::size_t size() const { return size_; }
     Expected pop() {
         const Expected e = slots_[head_];
@@ -107,20 +109,56 @@ struct SweepResult {
     std::uint64_t clocks = 0;
 };
 
-// Feeds vector_at(0) .. vector_at(count - 1) through the block (input always
-// offered, output always ready), and compares each result with expect(v),
-// computed when v was taken.  With `exact`, measures the error against the
-// exact dot product too.  A result with nothing expected, or an expected one
-// that never comes within idle_limit clocks, counts as a mismatch.
-// after_edge(v) is called after each edge that took a vector v, for probes
-// of the registers it just loaded.
-struct NoProbeAfterEdge {
-    void operator()(const AngleVector&) const {}
+// Back-pressure for checked_sweep: whether the source offers a new vector
+// and whether the sink is ready, asked once a clock.  A vector once offered
+// stays offered until it is taken (valid never waits for ready), so
+// offer_new() is only asked when none is waiting.  Both are told how many
+// vectors the block has taken so far.
+struct NoPressure {
+    static constexpr bool offer_new(std::uint64_t) { return true; }
+    static constexpr bool sink_ready(std::uint64_t) { return true; }
 };
-template <class Dut, class VectorAt, class Expect, class AfterEdge = NoProbeAfterEdge>
+// Random pauses on both sides from a xorshift32 seeded per run: a new
+// vector is held back and the sink is not ready each with probability 1/4.
+class RandomPressure {
+public:
+    explicit RandomPressure(std::uint32_t seed) : state_(seed | 1U) {}
+    bool offer_new(std::uint64_t = 0) { return (next() & 3U) != 0; }
+    bool sink_ready(std::uint64_t = 0) { return (next() & 3U) != 0; }
+
+private:
+    std::uint32_t next() {
+        state_ ^= state_ << 13;
+        state_ ^= state_ >> 17;
+        state_ ^= state_ << 5;
+        return state_;
+    }
+    std::uint32_t state_;
+};
+
+// Probes of the block's registers for checked_sweep.  after_edge(v, took)
+// runs after every edge, v being the last vector taken and took whether
+// this edge took it; before_result(top, v) runs before the result for v is
+// read off dot_o (a fault injector may force the output register there).
+struct NoSweepProbe {
+    static constexpr bool kTouchesResult = false;
+    void after_edge(const AngleVector&, bool) const {}
+    template <class Top>
+    void before_result(Top&, const AngleVector&) const {}
+};
+
+// Feeds vector_at(0) .. vector_at(count - 1) through the block and compares
+// each result with expect(v), computed when v was taken.  With `exact`,
+// measures the error against the exact dot product too.  A result with
+// nothing expected, or an expected one that never comes within idle_limit
+// clocks of the sink being ready, counts as a mismatch.  `pressure` pauses
+// the source and the sink (NoPressure: input always offered, output always
+// ready); `probe` looks at the registers (NoSweepProbe: nothing).
+template <class Dut, class VectorAt, class Expect, class Probe = NoSweepProbe,
+          class Pressure = NoPressure>
 SweepResult checked_sweep(Dut& dut, std::uint64_t count, VectorAt vector_at, Expect expect,
-                          const ExactTable* exact, int cos_w, AfterEdge after_edge = {},
-                          std::uint64_t idle_limit = 64) {
+                          const ExactTable* exact, int cos_w, Probe&& probe = {},
+                          Pressure&& pressure = {}, std::uint64_t idle_limit = 64) {
     struct InFlight {
         AngleVector vector;
         std::int32_t want;
@@ -132,6 +170,8 @@ SweepResult checked_sweep(Dut& dut, std::uint64_t count, VectorAt vector_at, Exp
     Fingerprint fp;
     std::uint64_t idle = 0;
     AngleVector v = count ? vector_at(0) : AngleVector{};
+    AngleVector last_taken{};
+    bool offering = false;  // v is on the pins, valid, not taken yet
     auto note_bad = [&](const AngleVector& bad, std::int32_t got, std::int32_t want) {
         if (r.mismatches++ == 0) {
             r.first_bad = bad;
@@ -140,13 +180,17 @@ SweepResult checked_sweep(Dut& dut, std::uint64_t count, VectorAt vector_at, Exp
         }
     };
     t.rst_ni = 1;
-    t.out_ready_i = 1;
     while (r.vectors < count || !ring.empty()) {
-        const bool offer = r.vectors < count;
-        drive_input(t, v, offer);
+        if (!offering) offering = r.vectors < count && pressure.offer_new(r.vectors);
+        const bool ready = pressure.sink_ready(r.vectors);
+        t.out_ready_i = ready ? 1 : 0;
+        drive_input(t, v, offering);
         h.eval();
         bool progress = false;
-        if (t.out_valid_o) {
+        if (ready && t.out_valid_o) {
+            if constexpr (std::decay_t<Probe>::kTouchesResult) {
+                if (!ring.empty()) probe.before_result(t, ring.front().vector);
+            }
             const std::int32_t got = sign_extend(t.dot_o, cos_w + 2);
             fp.add(got);
             ++r.results;
@@ -165,19 +209,21 @@ SweepResult checked_sweep(Dut& dut, std::uint64_t count, VectorAt vector_at, Exp
             }
             progress = true;
         }
-        const bool took = offer && t.in_ready_o;
+        const bool took = offering && t.in_ready_o;
         if (took) {
             ring.push({v, expect(v)});
             progress = true;
         }
         h.tick_settled();
         if (took) {
-            after_edge(v);
+            last_taken = v;
+            offering = false;
             ++r.vectors;
             if (r.vectors < count) v = vector_at(r.vectors);
         }
+        probe.after_edge(last_taken, took);
         ++r.clocks;
-        idle = progress ? 0 : idle + 1;
+        if (ready) idle = progress ? 0 : idle + 1;
         if (idle > idle_limit) {
             while (!ring.empty()) {
                 const InFlight f = ring.pop();

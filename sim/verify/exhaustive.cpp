@@ -146,19 +146,21 @@ bool parse_record(const std::string& line, UnitRecord& r) {
     }
 }
 
-std::string format_sum3(const Widths& w, const Sum3Record& r) {
-    return "sum3 widths=" + widths_text(w) + " pairs=" + std::to_string(r.pairs) +
+std::string format_sum3(const Space& sp, const Sum3Record& r) {
+    return "sum3 design=" + sp.design + " widths=" + widths_text(sp.widths) + " pairs=" + std::to_string(r.pairs) +
            " sum3_mismatches=" + std::to_string(r.sum3_mismatches) +
            " result_mismatches=" + std::to_string(r.result_mismatches) +
            " seconds=" + real(r.seconds, 6) + " first=" + squash(r.first_mismatch) + " end";
 }
 
-std::optional<Sum3Record> read_sum3(const std::string& dir, const Widths& w) {
+std::optional<Sum3Record> read_sum3(const std::string& dir, const Space& sp) {
     std::ifstream in(dir + "/sum3.log");
     std::string line;
     if (!in || !std::getline(in, line)) return std::nullopt;
     const auto f = fields(line);
-    if (line.rfind("sum3 ", 0) != 0 || f.count("widths") == 0 || f.at("widths") != widths_text(w)) {
+    if (line.rfind("sum3 ", 0) != 0 || f.count("widths") == 0 ||
+        f.at("widths") != widths_text(sp.widths) || f.count("design") == 0 ||
+        f.at("design") != sp.design) {
         return std::nullopt;
     }
     try {
@@ -174,9 +176,9 @@ std::optional<Sum3Record> read_sum3(const std::string& dir, const Widths& w) {
     }
 }
 
-void write_sum3(const std::string& dir, const Widths& w, const Sum3Record& r) {
+void write_sum3(const std::string& dir, const Space& sp, const Sum3Record& r) {
     OutputFile out(dir + "/sum3.log");
-    out.stream() << format_sum3(w, r) << '\n';
+    out.stream() << format_sum3(sp, r) << '\n';
     out.commit();
 }
 
@@ -185,12 +187,15 @@ std::string shard_log_path(const std::string& dir, const ShardSpec& shard) {
            ".log";
 }
 
-std::string shard_header(const Widths& w, const ShardSpec& shard) {
-    return "polardot-verify 1 design=pipe widths=" + widths_text(w) + " shard=" + shard.text();
+std::string shard_header(const Space& sp, const ShardSpec& shard) {
+    return "polardot-verify 2 design=" + sp.design + " widths=" + widths_text(sp.widths) +
+           " pressure=" + (sp.pressure_share ? "1/" + std::to_string(sp.pressure_share) : "0") +
+           " shard=" + shard.text();
 }
 
-std::vector<UnitRecord> load_shard_log(const std::string& dir, const Widths& w,
+std::vector<UnitRecord> load_shard_log(const std::string& dir, const Space& sp,
                                        const ShardSpec& shard, bool repair) {
+    const Widths& w = sp.widths;
     const std::string path = shard_log_path(dir, shard);
     std::ifstream in(path, std::ios::binary);
     if (!in) return {};
@@ -213,9 +218,9 @@ std::vector<UnitRecord> load_shard_log(const std::string& dir, const Widths& w,
         if (repair) std::filesystem::remove(path);  // not even a whole header
         return {};
     }
-    if (lines[0] != shard_header(w, shard)) {
+    if (lines[0] != shard_header(sp, shard)) {
         throw std::runtime_error(path + " is from another run: '" + lines[0] + "', this run is '" +
-                                 shard_header(w, shard) + "'");
+                                 shard_header(sp, shard) + "'");
     }
     const UnitRange range = shard_units(shard, unit_count(w));
     std::vector<UnitRecord> records;
@@ -241,12 +246,12 @@ std::vector<UnitRecord> load_shard_log(const std::string& dir, const Widths& w,
     return records;
 }
 
-ShardLog::ShardLog(const std::string& dir, const Widths& w, const ShardSpec& shard)
+ShardLog::ShardLog(const std::string& dir, const Space& sp, const ShardSpec& shard)
     : path_(shard_log_path(dir, shard)) {
     const bool fresh = !std::filesystem::exists(path_);
     fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
     if (fd_ < 0) throw std::runtime_error("cannot open " + path_ + ": " + std::strerror(errno));
-    if (fresh) write_all(fd_, shard_header(w, shard) + "\n", path_);
+    if (fresh) write_all(fd_, shard_header(sp, shard) + "\n", path_);
 }
 
 ShardLog::~ShardLog() {
@@ -257,9 +262,9 @@ void ShardLog::append(const UnitRecord& r) {
     write_all(fd_, format_record(r) + "\n", path_);
 }
 
-std::size_t shard_units_done(const std::string& dir, const Widths& w, const ShardSpec& shard) {
+std::size_t shard_units_done(const std::string& dir, const Space& sp, const ShardSpec& shard) {
     std::set<std::uint32_t> units;
-    for (const UnitRecord& r : load_shard_log(dir, w, shard)) units.insert(r.unit);
+    for (const UnitRecord& r : load_shard_log(dir, sp, shard)) units.insert(r.unit);
     return units.size();
 }
 
@@ -285,11 +290,13 @@ unsigned split_in(const std::string& dir) {
     return split;
 }
 
-MergedSummary merge_shards(const std::string& dir, const Widths& w) {
+MergedSummary merge_shards(const std::string& dir, const Space& sp) {
     MergedSummary s;
-    s.widths = w;
-    s.units = unit_count(w);
-    s.sum3 = read_sum3(dir, w);
+    s.design = sp.design;
+    s.widths = sp.widths;
+    s.pressure_share = sp.pressure_share;
+    s.units = unit_count(sp.widths);
+    s.sum3 = read_sum3(dir, sp);
     const unsigned split = split_in(dir);
     s.shards = split;
     if (split == 0) return s;
@@ -298,7 +305,7 @@ MergedSummary merge_shards(const std::string& dir, const Widths& w) {
     all.reserve(s.units);
     for (unsigned k = 1; k <= split; ++k) {
         const ShardSpec shard{k, split};
-        const std::vector<UnitRecord> records = load_shard_log(dir, w, shard);
+        const std::vector<UnitRecord> records = load_shard_log(dir, sp, shard);
         const UnitRange range = shard_units(shard, s.units);
         std::vector<char> seen(range.last - range.first, 0);
         for (const UnitRecord& r : records) {
@@ -352,17 +359,31 @@ std::string format_duration(double seconds) {
     return b;
 }
 
+std::string design_title(const std::string& design) {
+    if (design == "fig2") return "the Fig. 2 block (polardot_fig2)";
+    if (design == "pipe") return "the pipelined block (polardot_pipe)";
+    return design;
+}
+
 std::string format_summary(const MergedSummary& s) {
     std::ostringstream o;
     char b[160];
-    o << "polardot-verify summary: pipelined block against the golden model, ANGLE_W="
-      << s.widths.angle_w << " COS_W=" << s.widths.cos_w << "\n";
+    o << "polardot-verify summary: " << design_title(s.design)
+      << " against the golden model, ANGLE_W=" << s.widths.angle_w << " COS_W=" << s.widths.cos_w << "\n";
     if (s.sum3) {
         o << "  SUM3 test          " << s.sum3->pairs << " (beta_n, beta_l) pairs, "
           << s.sum3->sum3_mismatches << " SUM3 mismatches, " << s.sum3->result_mismatches
           << " result mismatches" << (s.sum3->passed(s.widths) ? "" : "  FAILED") << "\n";
     } else {
         o << "  SUM3 test          not run yet (shard 1 runs it)\n";
+    }
+    o << "  back-pressure      ";
+    if (s.pressure_share) {
+        o << "first 1/" << s.pressure_share << " of each unit ("
+          << vectors_per_unit(s.widths) / s.pressure_share
+          << " vectors), input valid and output ready paused at random\n";
+    } else {
+        o << "none\n";
     }
     o << "  shards             " << s.shards_complete << " of " << s.shards << " complete";
     if (!s.unfinished.empty()) {
@@ -395,7 +416,8 @@ std::string format_summary(const MergedSummary& s) {
 
 std::string summary_json(const MergedSummary& s, double wall_seconds, unsigned threads) {
     std::ostringstream o;
-    o << "{\n  \"angle_w\": " << s.widths.angle_w << ",\n  \"cos_w\": " << s.widths.cos_w
+    o << "{\n  \"design\": \"" << s.design << "\",\n  \"pressure_share\": " << s.pressure_share
+      << ",\n  \"angle_w\": " << s.widths.angle_w << ",\n  \"cos_w\": " << s.widths.cos_w
       << ",\n  \"shards\": " << s.shards << ",\n  \"shards_complete\": " << s.shards_complete
       << ",\n  \"units\": " << s.units << ",\n  \"units_done\": " << s.units_done
       << ",\n  \"vectors\": " << s.vectors << ",\n  \"mismatches\": " << s.mismatches

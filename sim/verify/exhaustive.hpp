@@ -6,7 +6,8 @@
 //
 // The space.  The result depends on beta_n and beta_l only through
 // SUM3 = beta_n - beta_l (mod 2^A): rg2 and rg4 feed nothing else in
-// rtl/polardot_pipe.v, and the SUM3 test checks that wire on every one of
+// rtl/polardot_fig2.v and rtl/polardot_pipe.v (formal/reduction.ys proves
+// it on the netlist), and the SUM3 test checks that wire on every one of
 // the 2^(2A) pairs.  So every distinct input is one (alpha_n, alpha_l,
 // d = SUM3): 2^(3A) of them.  Unit u holds alpha_n = u, every alpha_l and
 // every d, 2^(2A) vectors; vector i of it has alpha_l = i >> A, d = i mod
@@ -23,6 +24,16 @@
 #include "polardot/widths.hpp"
 
 namespace polardot::sim {
+
+// What a run covers: the block (fig2 or pipe), its widths, and the share
+// of each unit run under back-pressure (the first 1/pressure_share of its
+// vectors, with random pauses of input valid and output ready; 0: none).
+// Every log names all three, and logs of another run are refused.
+struct Space {
+    std::string design = "pipe";
+    Widths widths{12, 12};
+    unsigned pressure_share = 16;
+};
 
 // K/N: the K-th of N shards, 1 <= K <= N.
 struct ShardSpec {
@@ -46,6 +57,10 @@ inline std::uint32_t unit_count(const Widths& w) {
 }
 inline std::uint64_t vectors_per_unit(const Widths& w) {
     return std::uint64_t{w.angle_codes()} * w.angle_codes();
+}
+// The vectors of a unit run under back-pressure (the first ones).
+inline std::uint64_t pressured_per_unit(const Space& sp) {
+    return sp.pressure_share ? vectors_per_unit(sp.widths) / sp.pressure_share : 0;
 }
 inline AngleVector exhaustive_vector(const Widths& w, std::uint32_t unit, std::uint64_t i) {
     const std::uint32_t m = w.angle_mask();
@@ -82,15 +97,15 @@ struct Sum3Record {
         return pairs == vectors_per_unit(w) && sum3_mismatches == 0 && result_mismatches == 0;
     }
 };
-std::string format_sum3(const Widths& w, const Sum3Record& r);
-std::optional<Sum3Record> read_sum3(const std::string& dir, const Widths& w);
-void write_sum3(const std::string& dir, const Widths& w, const Sum3Record& r);
+std::string format_sum3(const Space& sp, const Sum3Record& r);
+std::optional<Sum3Record> read_sum3(const std::string& dir, const Space& sp);
+void write_sum3(const std::string& dir, const Space& sp, const Sum3Record& r);
 
 // A shard's log: "<dir>/shard-K-of-N.log", a header line naming the
 // widths and the shard, then one record per finished unit, appended and
 // flushed to disk as each unit ends.
 std::string shard_log_path(const std::string& dir, const ShardSpec& shard);
-std::string shard_header(const Widths& w, const ShardSpec& shard);
+std::string shard_header(const Space& sp, const ShardSpec& shard);
 
 // Reads the log of a shard (empty when there is none, or when it has no
 // whole header line yet).  A last line cut short (a kill, or a record
@@ -98,11 +113,11 @@ std::string shard_header(const Widths& w, const ShardSpec& shard);
 // the shard's own process may ask for before it appends, the file is
 // rewritten without it.  Throws std::runtime_error if the log belongs to
 // other widths or another split, or holds a unit outside the shard.
-std::vector<UnitRecord> load_shard_log(const std::string& dir, const Widths& w,
+std::vector<UnitRecord> load_shard_log(const std::string& dir, const Space& sp,
                                        const ShardSpec& shard, bool repair = false);
 
 // The distinct units of the shard on record in its log.
-std::size_t shard_units_done(const std::string& dir, const Widths& w, const ShardSpec& shard);
+std::size_t shard_units_done(const std::string& dir, const Space& sp, const ShardSpec& shard);
 
 // The split (N) of the shard logs in a directory, 0 when there are none.
 // Throws std::runtime_error if the directory holds logs of two splits.
@@ -112,7 +127,7 @@ unsigned split_in(const std::string& dir);
 // next; creates the log with its header.
 class ShardLog {
 public:
-    ShardLog(const std::string& dir, const Widths& w, const ShardSpec& shard);
+    ShardLog(const std::string& dir, const Space& sp, const ShardSpec& shard);
     ~ShardLog();
     ShardLog(const ShardLog&) = delete;
     ShardLog& operator=(const ShardLog&) = delete;
@@ -125,7 +140,9 @@ private:
 
 // Every shard log of a directory merged.
 struct MergedSummary {
+    std::string design;
     Widths widths{};
+    unsigned pressure_share = 0;
     unsigned shards = 0;               // N of the split
     unsigned shards_complete = 0;      // shards with every unit
     std::vector<unsigned> unfinished;  // K of each shard not complete (1-based)
@@ -143,10 +160,13 @@ struct MergedSummary {
     bool passed() const { return complete() && mismatches == 0 && sum3->passed(widths); }
 };
 // Throws std::runtime_error when the directory mixes widths or splits.
-MergedSummary merge_shards(const std::string& dir, const Widths& w);
+MergedSummary merge_shards(const std::string& dir, const Space& sp);
 std::string format_summary(const MergedSummary& s);
 // The summary as JSON (summary.json, read by scripts/bench.py).
 std::string summary_json(const MergedSummary& s, double wall_seconds, unsigned threads);
+
+// "the Fig. 2 block (polardot_fig2)" for "fig2", and so on.
+std::string design_title(const std::string& design);
 
 // "1:02:03" for a duration in seconds.
 std::string format_duration(double seconds);

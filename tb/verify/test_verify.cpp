@@ -207,14 +207,47 @@ TEST_CASE("an interrupted shard resumes where its log ends, and only it is re-ru
     CHECK(field(m2.out, "fingerprint") == full_run_fingerprint());
 }
 
-TEST_CASE("a wrong expectation is caught and names its unit and vector", "[verify]") {
-    const std::string dir = fresh_dir("fault");
-    const Run r = verify("--out " + dir + " --no-sum3 --inject-fault 17");
+TEST_CASE("a fault forced into the block is caught and names its unit and vector", "[verify]") {
+    // --inject-fault flips a bit of the block's output register while it
+    // holds one result; the expectation stays the golden model's.
+    for (const char* design : {"pipe", "fig2"}) {
+        INFO(design);
+        const std::string dir = fresh_dir(std::string("fault-") + design);
+        const std::string args = std::string("--design ") + design + " --out " + dir;
+        const Run r = verify(args + " --no-sum3 --inject-fault 17");
+        INFO(r.out);
+        CHECK(r.status == 1);
+        CHECK(r.out.find("MISMATCH in unit 17 (alpha_n = 17): 17,") != std::string::npos);
+        CHECK(r.out.find("mismatches         1") != std::string::npos);
+        CHECK(verify(args + " --merge").status == 1);
+    }
+}
+
+TEST_CASE("the Fig. 2 block: the whole 8/8 space, SUM3 test and all, gives the pipe's results",
+          "[verify]") {
+    const std::string dir = fresh_dir("fig2");
+    const Run r = verify("--design fig2 --out " + dir);
     INFO(r.out);
-    CHECK(r.status == 1);
-    CHECK(r.out.find("MISMATCH in unit 17 (alpha_n = 17): 17,") != std::string::npos);
-    CHECK(r.out.find("mismatches         1") != std::string::npos);
-    CHECK(verify("--out " + dir + " --merge").status == 1);
+    CHECK(r.status == 0);
+    CHECK(r.out.find("the Fig. 2 block (polardot_fig2)") != std::string::npos);
+    CHECK(r.out.find("65536 (beta_n, beta_l) pairs, 0 SUM3 mismatches, 0 result mismatches") !=
+          std::string::npos);
+    CHECK(r.out.find("first 1/16 of each unit (4096 vectors)") != std::string::npos);
+    CHECK(r.out.find("PASS: every input checked") != std::string::npos);
+    CHECK(field(r.out, "fingerprint") == full_run_fingerprint());
+    // The logs name the design: a pipe run refuses them.
+    const Run other = verify("--design pipe --out " + dir);
+    CHECK(other.status == 2);
+    CHECK(other.out.find("is from another run") != std::string::npos);
+}
+
+TEST_CASE("results under back-pressure on every vector are the same results", "[verify]") {
+    const std::string dir = fresh_dir("pressure");
+    const Run r = verify("--out " + dir + " --pressure-share 1");
+    INFO(r.out);
+    CHECK(r.status == 0);
+    CHECK(r.out.find("first 1/1 of each unit (65536 vectors)") != std::string::npos);
+    CHECK(field(r.out, "fingerprint") == full_run_fingerprint());
 }
 
 TEST_CASE("a clean sweep without the SUM3 test on record is not a proof", "[verify]") {
@@ -245,7 +278,7 @@ TEST_CASE("logs of another split or other widths are refused", "[verify]") {
     const std::string other = fresh_dir("widths");
     {
         std::ofstream f(other + "/shard-1-of-1.log");
-        f << shard_header(Widths{12, 12}, {1, 1}) << "\n";
+        f << shard_header(Space{"pipe", Widths{12, 12}, 16}, {1, 1}) << "\n";
     }
     const Run w = verify("--out " + other);
     CHECK(w.status == 2);
@@ -265,13 +298,19 @@ TEST_CASE("bad options get a message and exit status 2", "[verify]") {
 
 TEST_CASE("12/12: the SUM3 test on all 2^24 pairs and two units pass", "[verify]") {
     const std::string dir = fresh_dir("a12");
-    const Run r = run_program(POLARDOT_VERIFY_EXE, "--threads 2 --max-units 2 --out " + dir);
-    INFO(r.out);
-    CHECK(r.status == 3);  // stopped early, as asked
-    CHECK(r.out.find("16777216 (beta_n, beta_l) pairs, 0 SUM3 mismatches, 0 result mismatches") !=
-          std::string::npos);
-    CHECK(r.out.find("units              2 of 4096") != std::string::npos);
-    CHECK(r.out.find("mismatches         0") != std::string::npos);
+    for (const char* design : {"pipe", "fig2"}) {
+        INFO(design);
+        const Run r = run_program(POLARDOT_VERIFY_EXE, std::string("--design ") + design +
+                                                           " --threads 2 --max-units 2 --out " +
+                                                           dir + "-" + design);
+        INFO(r.out);
+        CHECK(r.status == 3);  // stopped early, as asked
+        CHECK(r.out.find(
+                  "16777216 (beta_n, beta_l) pairs, 0 SUM3 mismatches, 0 result mismatches") !=
+              std::string::npos);
+        CHECK(r.out.find("units              2 of 4096") != std::string::npos);
+        CHECK(r.out.find("mismatches         0") != std::string::npos);
+    }
 }
 
 TEST_CASE("every bench loop gives the golden model's result stream", "[verify]") {
