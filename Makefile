@@ -16,7 +16,7 @@ help:
 	@echo "               block, checked bit for bit; summary; VCD of the first 100 clocks"
 	@echo "  make test-sanitize  every C++ test again under ASan + UBSan ($(SAN_BUILD)/)"
 	@echo "  make fuzz    libFuzzer on the CSV reader and the options, FUZZ_SECONDS=$(FUZZ_SECONDS) each"
-	@echo "  make formal  bounded proofs of the handshakes, FORMAL_DEPTH=$(FORMAL_DEPTH) clocks (Yosys sat)"
+	@echo "  make formal  unbounded proofs (k-induction) of fig2, pipe and paper_fast, covers, mutants"
 	@echo "  make soak    10^7 vectors through each design under bursty stalls (SOAK_VECTORS=...)"
 	@echo "  make sim-sc  the same stream through the SystemC bench (sc_clock, driver and monitor threads)"
 	@echo "  make test    build and run every test but the long ones (CTest: Catch2, SystemC, lint, synthesis check)"
@@ -87,9 +87,14 @@ FUZZ_SECONDS ?= 300
 fuzz: deps
 	@bash scripts/fuzz.sh $(FUZZ_SECONDS) $(BUILD)-fuzz
 
-FORMAL_DEPTH ?= 40
-formal:
-	@POLARDOT_FORMAL_OUT=$(abspath $(BUILD))/formal bash formal/prove.sh $(FORMAL_DEPTH)
+# The proofs, covers and mutants of docs/verification.md ("Formal proofs"):
+# make test runs them at 12/12 and 8/8 (ctest formal.*); this adds 10/14,
+# and the lemma the 10/14 proofs need: MUL1 on every 16-bit operand pair.
+FORMAL_WIDTHS ?= 12:12,8:8,10:14
+formal: build
+	python3 formal/prove.py --jobs $(JOBS) --widths $(FORMAL_WIDTHS) --out $(BUILD)/formal/all \
+	  --json $(BUILD)/formal/formal.json
+	$(BUILD)/test_units "[long]"  # MUL1 on every pair of 16-bit operands (10/14)
 
 SOAK_VECTORS ?= 10000000
 soak: build

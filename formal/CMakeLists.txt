@@ -1,7 +1,14 @@
 # SPDX-License-Identifier: Apache-2.0
-# Bounded proofs of the handshakes (formal/prove.sh, Yosys sat); make formal
-# runs them deeper.
-add_test(NAME formal.handshakes_24_clocks_both_designs
-         COMMAND ${CMAKE_COMMAND} -E env POLARDOT_FORMAL_OUT=${PROJECT_BINARY_DIR}/formal
-                 bash ${CMAKE_CURRENT_SOURCE_DIR}/prove.sh 24)
-set_tests_properties(formal.handshakes_24_clocks_both_designs PROPERTIES TIMEOUT 900)
+# The unbounded proofs of polardot_fig2, polardot_pipe and polardot_paper_fast
+# (formal/prove.py: Yosys, then ABC's k-induction), the covers that show each
+# property is reached, and the mutants each property must reject
+# (docs/verification.md, "Formal proofs").  Three tests so that ctest -j runs
+# them side by side; each writes its jobs' JSON beside its logs.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+foreach(kind proof cover mutant)
+  add_test(NAME formal.${kind}s
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/prove.py --only ${kind}
+                   --jobs 1 --out ${PROJECT_BINARY_DIR}/formal/${kind}s
+                   --json ${PROJECT_BINARY_DIR}/formal/${kind}s.json)
+  set_tests_properties(formal.${kind}s PROPERTIES TIMEOUT 900 LABELS formal)
+endforeach()

@@ -1,0 +1,182 @@
+// SPDX-License-Identifier: Apache-2.0
+// The two units the block proofs lean on (docs/verification.md, "Formal
+// proofs"), simulated on every input they can get:
+//   MUL1, rtl/polardot_mul.v, which the proofs replace by a free product
+//   (formal/polardot_mul_free.v): every operand pair, against a * b in
+//   exact integers, in each configuration the blocks use;
+//   the cosine unit, rtl/polardot_cos.v with each committed PROM table
+//   (the proofs keep its fold but free its table): every angle, against
+//   the cosine of docs/formats.md recomputed here from std::cos.
+// Neither expectation comes from the project's golden model.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <sstream>
+#include <string>
+
+#include "Vpolardot_cos_a10_c14.h"
+#include "Vpolardot_cos_a12_c12.h"
+#include "Vpolardot_cos_a8_c8.h"
+#include "Vpolardot_mul_w10_c1_r0.h"
+#include "Vpolardot_mul_w10_c4_r1.h"
+#include "Vpolardot_mul_w14_c1_r0.h"
+#include "Vpolardot_mul_w14_c4_r1.h"
+#include "Vpolardot_mul_w16_c1_r0.h"
+#include "Vpolardot_mul_w16_c4_r1.h"
+#include "harness/harness.hpp"
+#include "harness/verilated_bits.hpp"
+
+namespace {
+
+using polardot::sim::Harness;
+using polardot::sim::sign_extend;
+
+// Every (a, b) of two W-bit signed operands; with registered slices
+// (REG = 1) the product of the pair taken at an edge shows after it.
+template <class Model>
+std::uint64_t multiply_every_pair(int w, bool registered, std::string& first_bad) {
+    Harness<Model> h;
+    auto& t = h.top();
+    const std::int64_t lo = -(std::int64_t{1} << (w - 1));
+    const std::int64_t hi = std::int64_t{1} << (w - 1);
+    const std::uint32_t mask = (std::uint32_t{1} << w) - 1U;
+    std::uint64_t bad = 0;
+    t.en_i = 1;
+    for (std::int64_t a = lo; a < hi; ++a) {
+        t.a_i = static_cast<std::uint32_t>(a) & mask;
+        for (std::int64_t b = lo; b < hi; ++b) {
+            t.b_i = static_cast<std::uint32_t>(b) & mask;
+            if (registered) {
+                h.tick();
+            } else {
+                h.eval();
+            }
+            const std::int64_t got = sign_extend(t.p_o, 2 * w);
+            if (got != a * b && bad++ == 0) {
+                std::ostringstream m;
+                m << a << " * " << b << " gave " << got << ", want " << a * b;
+                first_bad = m.str();
+            }
+        }
+    }
+    return bad;
+}
+
+// A registered MUL1 holds its product while en_i is low.
+template <class Model>
+bool holds_while_disabled(int w) {
+    Harness<Model> h;
+    auto& t = h.top();
+    const std::uint32_t mask = (std::uint32_t{1} << w) - 1U;
+    t.en_i = 1;
+    t.a_i = 5U & mask;
+    t.b_i = static_cast<std::uint32_t>(-7) & mask;
+    h.tick();
+    t.en_i = 0;
+    t.a_i = 3U;
+    t.b_i = 9U;
+    h.tick();
+    h.tick();
+    return sign_extend(t.p_o, 2 * w) == -35;
+}
+
+// The cosine of docs/formats.md: T[r] = min(round(2^C cos(2 pi r / 2^A)),
+// 2^C - 1); quadrant q = top two bits, r the rest; T[r] when q is 0 or 2,
+// T[Q - r] when q is 1 or 3 (0 when r = 0); negative when q is 1 or 2.
+std::int64_t contract_cos(int angle_w, int cos_w, std::uint32_t a) {
+    const std::uint32_t quarter = std::uint32_t{1} << (angle_w - 2);
+    const std::uint32_t q = a >> (angle_w - 2);
+    const std::uint32_t r = a & (quarter - 1U);
+    const auto table = [&](std::uint32_t i) {
+        const double pi = std::acos(-1.0);
+        const double x = std::ldexp(std::cos(2.0 * pi * i / std::ldexp(1.0, angle_w)), cos_w);
+        return std::min<std::int64_t>(std::llround(x), (std::int64_t{1} << cos_w) - 1);
+    };
+    std::int64_t mag = 0;
+    if (q == 0 || q == 2) {
+        mag = table(r);
+    } else if (r != 0) {
+        mag = table(quarter - r);
+    }
+    return (q == 1 || q == 2) ? -mag : mag;
+}
+
+// Every angle through the cosine unit (a read registers on the edge).
+template <class Model>
+std::uint64_t cos_every_angle(int angle_w, int cos_w, std::string& first_bad) {
+    Harness<Model> h(false, std::string(POLARDOT_PROM_DIR) + "/polardot_cos_a" +
+                                std::to_string(angle_w) + "_c" + std::to_string(cos_w) + ".hex");
+    auto& t = h.top();
+    std::uint64_t bad = 0;
+    t.en_i = 1;
+    for (std::uint32_t a = 0; a < (std::uint32_t{1} << angle_w); ++a) {
+        t.angle_i = a;
+        h.tick();
+        const std::int64_t got = sign_extend(t.cos_o, cos_w + 1);
+        const std::int64_t want = contract_cos(angle_w, cos_w, a);
+        if (got != want && bad++ == 0) {
+            first_bad = "cos(" + std::to_string(a) + ") gave " + std::to_string(got) + ", want " +
+                        std::to_string(want);
+        }
+    }
+    return bad;
+}
+
+}  // namespace
+
+TEST_CASE("MUL1 multiplies every pair of 10-bit operands (8/8): one slice, and four registered",
+          "[units]") {
+    std::string bad_one, bad_four;
+    const std::uint64_t wrong_one = multiply_every_pair<Vpolardot_mul_w10_c1_r0>(10, false, bad_one);
+    const std::uint64_t wrong_four = multiply_every_pair<Vpolardot_mul_w10_c4_r1>(10, true, bad_four);
+    INFO(bad_one << " " << bad_four);
+    CHECK(wrong_one == 0);
+    CHECK(wrong_four == 0);
+    CHECK(holds_while_disabled<Vpolardot_mul_w10_c4_r1>(10));
+}
+
+TEST_CASE("MUL1 multiplies every pair of 14-bit operands (12/12): one slice", "[units]") {
+    std::string bad;
+    const std::uint64_t wrong = multiply_every_pair<Vpolardot_mul_w14_c1_r0>(14, false, bad);
+    INFO(bad);
+    CHECK(wrong == 0);
+}
+
+TEST_CASE("MUL1 multiplies every pair of 14-bit operands (12/12): four registered slices",
+          "[units]") {
+    std::string bad;
+    const std::uint64_t wrong = multiply_every_pair<Vpolardot_mul_w14_c4_r1>(14, true, bad);
+    INFO(bad);
+    CHECK(wrong == 0);
+    CHECK(holds_while_disabled<Vpolardot_mul_w14_c4_r1>(14));
+}
+
+TEST_CASE("MUL1 multiplies every pair of 16-bit operands (10/14): one slice", "[.long][units]") {
+    std::string bad;
+    const std::uint64_t wrong = multiply_every_pair<Vpolardot_mul_w16_c1_r0>(16, false, bad);
+    INFO(bad);
+    CHECK(wrong == 0);
+}
+
+TEST_CASE("MUL1 multiplies every pair of 16-bit operands (10/14): four registered slices",
+          "[.long][units]") {
+    std::string bad;
+    const std::uint64_t wrong = multiply_every_pair<Vpolardot_mul_w16_c4_r1>(16, true, bad);
+    INFO(bad);
+    CHECK(wrong == 0);
+    CHECK(holds_while_disabled<Vpolardot_mul_w16_c4_r1>(16));
+}
+
+TEST_CASE("the cosine unit with each committed table gives the contract's cosine of every angle",
+          "[units]") {
+    std::string bad12, bad8, bad10;
+    const std::uint64_t wrong12 = cos_every_angle<Vpolardot_cos_a12_c12>(12, 12, bad12);
+    const std::uint64_t wrong8 = cos_every_angle<Vpolardot_cos_a8_c8>(8, 8, bad8);
+    const std::uint64_t wrong10 = cos_every_angle<Vpolardot_cos_a10_c14>(10, 14, bad10);
+    INFO(bad12 << " " << bad8 << " " << bad10);
+    CHECK(wrong12 == 0);
+    CHECK(wrong8 == 0);
+    CHECK(wrong10 == 0);
+}
