@@ -12,3 +12,11 @@ foreach(kind proof cover mutant)
                    --json ${PROJECT_BINARY_DIR}/formal/${kind}s.json)
   set_tests_properties(formal.${kind}s PROPERTIES TIMEOUT 900 LABELS formal)
 endforeach()
+
+# The reduction and the control paths on Yosys' netlist (formal/structure.py):
+# rg2_q and rg4_q reach nothing but SUM3, in_ready_o and out_valid_o depend
+# on no angle; and the mutants that break each are caught.
+add_test(NAME lint.structure_reduction_and_control
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/structure.py --with-mutants
+                 --json ${PROJECT_BINARY_DIR}/formal/structure.json)
+set_tests_properties(lint.structure_reduction_and_control PROPERTIES TIMEOUT 300 LABELS lint)

@@ -311,6 +311,8 @@ def plan(args):
                 if d not in designs:
                     continue
                 for p in m["rejected_by"]:
+                    if p not in PROPERTIES:
+                        continue  # formal/structure.py's checks
                     jobs.append({"kind": "mutant", "design": d, "widths": tuple(m.get("widths", [8, 8])),
                                  "check": p, "property": p, "mutant": m,
                                  "name": "mutant-%s-%s-%s" % (m["name"], d, p)})

@@ -29,9 +29,9 @@ def test_every_property_is_asserted_and_covered_in_the_harness():
 
 def test_every_property_has_a_mutant_it_must_reject():
     rejected = {p for m in prove.load_mutants() for p in m["rejected_by"]}
-    assert rejected == set(prove.PROPERTIES)
+    structure = {"reduction", "control"}  # formal/structure.py's checks
+    assert rejected == set(prove.PROPERTIES) | structure
     for m in prove.load_mutants():
-        assert set(m["rejected_by"]) <= set(prove.PROPERTIES), m["name"]
         assert set(m["designs"]) <= set(prove.DESIGNS), m["name"]
 
 
