@@ -4,8 +4,9 @@
 // --units (else the header's, else codes); the rest is the file.
 // Properties: no crash, no undefined behaviour, no exception other than
 // InputError; the unit used is the one given, when given; every vector
-// read is in range, evaluates, and survives a write-read round trip
-// unchanged.
+// read is in range, survives a write-read round trip unchanged, and its
+// golden.dot() equals the contract written again in exact integers
+// (tb/common/contract.hpp).
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -15,6 +16,7 @@
 #include "polardot/golden.hpp"
 #include "check/scoreboard.hpp"
 #include "vectors/vector_io.hpp"
+#include "contract.hpp"
 
 namespace {
 const polardot::Widths kWidths[] = {{12, 12}, {8, 8}, {10, 14}, {3, 2}, {24, 28}};
@@ -44,10 +46,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     if (w.angle_w > 12) return 0;  // a golden table at 24 bits is too big per input
     const GoldenModel golden(w);
+    static const contract::Table* tables[5] = {};  // one per width set, kept for the run
+    const contract::Table*& table = tables[data[0] % 5];
+    if (table == nullptr) table = new contract::Table(w.angle_w, w.cos_w);
     std::string text;
     for (const auto& v : vectors) {
         golden.check_codes(v);  // throws (a finding) if a code is out of range
-        (void)golden.dot(v);
+        if (golden.dot(v) != contract::dot(*table, v.alpha_n, v.beta_n, v.alpha_l, v.beta_l).dot) {
+            fail();
+        }
         text += sim::format_vector(v) + "\n";
     }
     std::istringstream again(text);

@@ -13,6 +13,7 @@
 #include "polardot/golden.hpp"
 #include "polardot/reference.hpp"
 #include "vectors/stimulus.hpp"
+#include "contract.hpp"
 #include "tb_common.hpp"
 
 using namespace polardot;
@@ -112,35 +113,39 @@ TEST_CASE("combine: known values and round half up", "[golden]") {
     CHECK(combine_dot(12, 1, 0, 0) == 1);
     // G1 = -1, G2 = 0, C = 0: D = -4096, -1/2 LSB rounds up to 0.
     CHECK(combine_dot(12, -1, 0, 0) == 0);
-    // G1 = 0, G2 = 1, C = 0: D = 4096 - 8192 = -4096 -> 0; G2 = 2 -> D = -8192 -> -1 (floor of -1.0
-    // + 0.5).
+    // G1 = 0, G2 = 1, C = 0: D = 4096 - 8192 = -4096, -1/2 LSB rounds up to 0.
     CHECK(combine_dot(12, 0, 1, 0) == 0);
+    // G2 = 2: D = 8192 - 16384 = -8192, floor(-1 + 1/2) = -1; G2 = 3: D = -12288,
+    // floor(-1.5 + 1/2) = -1.
+    CHECK(combine_dot(12, 0, 2, 0) == -1);
     CHECK(combine_dot(12, 0, 3, 0) == -1);
-    // Opposite vectors at the equator: G1 = G2 = 4095, C = -4095 -> -4095.
+    // Opposite vectors at the equator: G1 = G2 = 4095, C = -4095: S = 8190, I = 1,
+    // D = 8190 - 4095 * 8192 = -33538050, floor(-4094.0002 + 1/2) = -4094.
     CHECK(combine_dot(12, 4095, 4095, -4095) == -4094);
 }
 
-TEST_CASE("golden: steps agree with dot() and with the formula, step by step", "[golden]") {
+TEST_CASE("golden: steps and dot() equal the contract written again (tb/common/contract.hpp)",
+          "[golden]") {
     for (const Widths& w : kSets) {
         CAPTURE(w.angle_w, w.cos_w);
         const GoldenModel g(w);
+        const contract::Table table(w.angle_w, w.cos_w);
         const std::uint64_t seed = tb::test_seed(11);
         sim::RandomVectors gen(w, seed);
         for (int i = 0; i < 20000; ++i) {
             const AngleVector v = gen.next();
             const DotSteps s = g.steps(v);
+            const contract::Dot want = contract::dot(table, v.alpha_n, v.beta_n, v.alpha_l, v.beta_l);
             CAPTURE(seed, v.alpha_n, v.beta_n, v.alpha_l, v.beta_l);
-            REQUIRE(s.g1 == g.table().cos(v.alpha_n - v.alpha_l));
-            REQUIRE(s.g2 == g.table().cos(v.alpha_n + v.alpha_l));
-            REQUIRE(s.c == g.table().cos(v.beta_n - v.beta_l));
-            REQUIRE(s.s == s.g1 + s.g2);
-            REQUIRE(s.i == s.c + w.one());
-            REQUIRE(s.p == s.s * s.i);
-            REQUIRE(s.d == s.p - std::int64_t{s.g2} * 2 * w.one());
-            // floor(D / 2^(C+1) + 1/2) computed independently in long double.
-            const long double x = static_cast<long double>(s.d) / (2.0L * w.one()) + 0.5L;
-            REQUIRE(s.dot == static_cast<std::int32_t>(std::floor(x)));
-            REQUIRE(s.dot == g.dot(v));
+            REQUIRE(s.g2 == want.g2);
+            REQUIRE(s.g1 == want.g1);
+            REQUIRE(s.c == want.c);
+            REQUIRE(s.s == want.s);
+            REQUIRE(s.i == want.i);
+            REQUIRE(s.p == want.p);
+            REQUIRE(s.d == want.d);
+            REQUIRE(s.dot == want.dot);
+            REQUIRE(g.dot(v) == want.dot);
         }
     }
 }

@@ -7,6 +7,7 @@
 
 #include "polardot/cos_table.hpp"
 #include "polardot/prom_hex.hpp"
+#include "contract.hpp"
 #include "tb_common.hpp"
 
 using namespace polardot;
@@ -43,14 +44,20 @@ TEST_CASE("PROM text: 1024 words of 3 hex digits at 12/12, first 0xfff", "[prom]
     CHECK(prom_hex_name(Widths{12, 12}) == "polardot_cos_a12_c12.hex");
 }
 
-TEST_CASE("PROM text holds the golden model's table, word for word", "[prom]") {
-    const Widths w{10, 14};
-    const CosTable t(w);
-    std::istringstream in(prom_hex_text(w));
-    std::string line;
-    std::getline(in, line);
-    for (std::uint32_t r = 0; r < w.quarter(); ++r) {
-        REQUIRE(std::getline(in, line));
-        REQUIRE(std::stoul(line, nullptr, 16) == t.words()[r]);
+TEST_CASE("PROM text holds the contract's table, word for word, at every width set", "[prom]") {
+    // The words from std::cos as docs/formats.md defines them
+    // (tb/common/contract.hpp), not from the generator's own table.
+    for (const Widths w : {Widths{12, 12}, Widths{8, 8}, Widths{10, 14}}) {
+        CAPTURE(w.angle_w, w.cos_w);
+        std::istringstream in(prom_hex_text(w));
+        std::string line;
+        std::getline(in, line);
+        for (std::uint32_t r = 0; r < w.quarter(); ++r) {
+            CAPTURE(r);
+            REQUIRE(std::getline(in, line));
+            REQUIRE(static_cast<std::int64_t>(std::stoul(line, nullptr, 16)) ==
+                    contract::table_word(w.angle_w, w.cos_w, r));
+        }
+        CHECK_FALSE(std::getline(in, line));
     }
 }

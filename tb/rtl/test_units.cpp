@@ -6,12 +6,10 @@
 //   exact integers, in each configuration the blocks use;
 //   the cosine unit, rtl/polardot_cos.v with each committed PROM table
 //   (the proofs keep its fold but free its table): every angle, against
-//   the cosine of docs/formats.md recomputed here from std::cos.
+//   the cosine of docs/formats.md from std::cos (tb/common/contract.hpp).
 // Neither expectation comes from the project's golden model.
 #include <catch2/catch.hpp>
 
-#include <algorithm>
-#include <cmath>
 #include <cstdint>
 #include <sstream>
 #include <string>
@@ -25,6 +23,7 @@
 #include "Vpolardot_mul_w14_c4_r1.h"
 #include "Vpolardot_mul_w16_c1_r0.h"
 #include "Vpolardot_mul_w16_c4_r1.h"
+#include "contract.hpp"
 #include "harness/harness.hpp"
 #include "harness/verilated_bits.hpp"
 
@@ -82,40 +81,20 @@ bool holds_while_disabled(int w) {
     return sign_extend(t.p_o, 2 * w) == -35;
 }
 
-// The cosine of docs/formats.md: T[r] = min(round(2^C cos(2 pi r / 2^A)),
-// 2^C - 1); quadrant q = top two bits, r the rest; T[r] when q is 0 or 2,
-// T[Q - r] when q is 1 or 3 (0 when r = 0); negative when q is 1 or 2.
-std::int64_t contract_cos(int angle_w, int cos_w, std::uint32_t a) {
-    const std::uint32_t quarter = std::uint32_t{1} << (angle_w - 2);
-    const std::uint32_t q = a >> (angle_w - 2);
-    const std::uint32_t r = a & (quarter - 1U);
-    const auto table = [&](std::uint32_t i) {
-        const double pi = std::acos(-1.0);
-        const double x = std::ldexp(std::cos(2.0 * pi * i / std::ldexp(1.0, angle_w)), cos_w);
-        return std::min<std::int64_t>(std::llround(x), (std::int64_t{1} << cos_w) - 1);
-    };
-    std::int64_t mag = 0;
-    if (q == 0 || q == 2) {
-        mag = table(r);
-    } else if (r != 0) {
-        mag = table(quarter - r);
-    }
-    return (q == 1 || q == 2) ? -mag : mag;
-}
-
 // Every angle through the cosine unit (a read registers on the edge).
 template <class Model>
 std::uint64_t cos_every_angle(int angle_w, int cos_w, std::string& first_bad) {
     Harness<Model> h(false, std::string(POLARDOT_PROM_DIR) + "/polardot_cos_a" +
                                 std::to_string(angle_w) + "_c" + std::to_string(cos_w) + ".hex");
     auto& t = h.top();
+    const polardot::contract::Table contract(angle_w, cos_w);
     std::uint64_t bad = 0;
     t.en_i = 1;
     for (std::uint32_t a = 0; a < (std::uint32_t{1} << angle_w); ++a) {
         t.angle_i = a;
         h.tick();
         const std::int64_t got = sign_extend(t.cos_o, cos_w + 1);
-        const std::int64_t want = contract_cos(angle_w, cos_w, a);
+        const std::int64_t want = contract.cosine(a);
         if (got != want && bad++ == 0) {
             first_bad = "cos(" + std::to_string(a) + ") gave " + std::to_string(got) + ", want " +
                         std::to_string(want);
