@@ -321,6 +321,17 @@ def bench_icarus(build, args, tmp):
 
 
 # ------------------------------------------------------------ the exhaustive record
+def rtl_commit():
+    """The commit the run's RTL is from, and whether rtl/ had edits."""
+    def git(*args):
+        return subprocess.run(["git", "-C", ROOT] + list(args), stdout=subprocess.PIPE,
+                              stderr=subprocess.DEVNULL, text=True).stdout.strip()
+    head = git("rev-parse", "--short=12", "HEAD")
+    if not head:
+        return "unknown (not a git checkout)"
+    return head + (" with uncommitted edits in rtl/" if git("status", "--porcelain", "rtl") else "")
+
+
 def record_verify(summary_dir):
     """After make verify-exhaustive: keep its result with the machine it ran on."""
     with open(os.path.join(summary_dir, "summary.json")) as f:
@@ -329,6 +340,7 @@ def record_verify(summary_dir):
         sys.exit("bench: the exhaustive run in %s has not passed (or not finished); nothing recorded"
                  % summary_dir)
     s["date"] = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
+    s["rtl_commit"] = rtl_commit()
     s["machine"] = machine()
     s["tools"] = tools()
     write_atomic(VERIFY_RECORD, json.dumps(s, indent=2, sort_keys=True) + "\n")
