@@ -8,7 +8,7 @@ PROM    := $(BUILD)/polardot-prom
 SEED    ?= 1
 RANDOM_VECTORS ?= 100000
 
-.PHONY: help deps configure build test tidy test-sanitize fuzz formal soak sim sim-sc wave wave-fst wave-png prom lint synth report render bench verify-exhaustive docs docs-check clean
+.PHONY: help deps configure build test tidy test-sanitize fuzz formal mutate soak sim sim-sc wave wave-fst wave-png prom lint synth report render bench verify-exhaustive docs docs-check clean
 
 help:
 	@echo "polardot make targets:"
@@ -17,6 +17,7 @@ help:
 	@echo "  make test-sanitize  every C++ test again under ASan + UBSan ($(SAN_BUILD)/)"
 	@echo "  make fuzz    libFuzzer on the CSV reader and the options, FUZZ_SECONDS=$(FUZZ_SECONDS) each"
 	@echo "  make formal  unbounded proofs (k-induction) of fig2, pipe and paper_fast, covers, mutants"
+	@echo "  make mutate  the mutation score: 400 mutants of the RTL through lint, Icarus, formal, Verilator"
 	@echo "  make soak    10^7 vectors through each design under bursty stalls (SOAK_VECTORS=...)"
 	@echo "  make sim-sc  the same stream through the SystemC bench (sc_clock, driver and monitor threads)"
 	@echo "  make test    build and run every test but the long ones (CTest: Catch2, SystemC, lint, synthesis check)"
@@ -86,6 +87,12 @@ test-sanitize: deps
 FUZZ_SECONDS ?= 300
 fuzz: deps
 	@bash scripts/fuzz.sh $(FUZZ_SECONDS) $(BUILD)-fuzz
+
+# The mutation score (docs/verification.md, "Mutation score"): every mutant of
+# scripts/mutate.py through lint, Icarus, the formal properties and Verilator;
+# results in $(BUILD)/mutate (a re-run resumes), the table printed.
+mutate: build
+	python3 scripts/mutate.py --jobs $(JOBS) --json $(BUILD)/mutate/mutate.json
 
 # The proofs, covers and mutants of docs/verification.md ("Formal proofs"):
 # make test runs them at 12/12 and 8/8 (ctest formal.*); this adds 10/14,

@@ -20,3 +20,10 @@ add_test(NAME lint.structure_reduction_and_control
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/structure.py --with-mutants
                  --json ${PROJECT_BINARY_DIR}/formal/structure.json)
 set_tests_properties(lint.structure_reduction_and_control PROPERTIES TIMEOUT 300 LABELS lint)
+
+# The fixed sample of the mutation score (scripts/mutate.py --sample): each
+# must be killed, so the score cannot quietly decay; make mutate runs all.
+add_test(NAME mutate.sample
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/mutate.py --sample --jobs 1
+                 --out ${PROJECT_BINARY_DIR}/mutate-sample)
+set_tests_properties(mutate.sample PROPERTIES TIMEOUT 600 LABELS mutate)

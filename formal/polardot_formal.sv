@@ -30,8 +30,9 @@
 // every result is its vector's, in order.
 //
 // Properties (CHECK = "all" asserts them all with the stage invariants
-// below, for the proof; CHECK = "<name>" asserts that one alone, for a
-// mutant; CHECK = "cover_<name>" asserts that the cover of <name> is never
+// below, for the proof; CHECK = "props" all of them without the invariants,
+// for the mutation score (scripts/mutate.py); CHECK = "<name>" that one
+// alone, for a mutant; CHECK = "cover_<name>" asserts that the cover of <name> is never
 // reached, which must FAIL: the witness that the property is not vacuous):
 //   integrity  the result offered when the tracked vector is the oldest
 //              inside is the contract applied to it
@@ -59,7 +60,7 @@
 //   COS_W      cosine bits, 4..16
 //   PROM_FILE  passed through (rtl/polardot_check.v wants one; the free ROM
 //              reads nothing)
-//   CHECK      "all", a property's name, or "cover_" and a property's name
+//   CHECK      "all", "props", a property's name, or "cover_" and a property's name
 module polardot_formal #(
     parameter integer DESIGN    = 1,
     parameter integer ANGLE_W   = 12,
@@ -89,41 +90,36 @@ module polardot_formal #(
   localparam integer NROM = (DESIGN == 0) ? 1 : 3;  // PROM1 copies
 
   localparam ALL = (CHECK == "all");
-  `define POLARDOT_CHECK(name) (ALL || CHECK == name)
+  localparam PROPS = ALL || (CHECK == "props");  // every property, no stage invariant
+  `define POLARDOT_CHECK(name) (PROPS || CHECK == name)
   `define POLARDOT_COVER(name) (CHECK == {"cover_", name})
 
   // ------------------------------------------------------------------ the block
   wire                 in_ready;
   wire                 out_valid;
   wire signed [DW-1:0] dot;
+  // One instance of the block: every block has the same pins.
+`define POLARDOT_FORMAL_DUT(MODULE) \
+      MODULE #( \
+          .ANGLE_W(ANGLE_W), .COS_W(COS_W), .PROM_FILE(PROM_FILE) \
+      ) dut ( \
+          .clk_i(clk), .rst_ni(rst_n), .in_valid_i(in_valid), .in_ready_o(in_ready), \
+          .alpha_n_i(alpha_n), .beta_n_i(beta_n), .alpha_l_i(alpha_l), .beta_l_i(beta_l), \
+          .out_valid_o(out_valid), .out_ready_i(out_ready), .dot_o(dot));
   generate
     case (DESIGN)
-    0: begin : g_dut
-      polardot_fig2 #(
-          .ANGLE_W(ANGLE_W), .COS_W(COS_W), .PROM_FILE(PROM_FILE)
-      ) dut (
-          .clk_i(clk), .rst_ni(rst_n), .in_valid_i(in_valid), .in_ready_o(in_ready),
-          .alpha_n_i(alpha_n), .beta_n_i(beta_n), .alpha_l_i(alpha_l), .beta_l_i(beta_l),
-          .out_valid_o(out_valid), .out_ready_i(out_ready), .dot_o(dot));
-    end
-    1: begin : g_dut
-      polardot_pipe #(
-          .ANGLE_W(ANGLE_W), .COS_W(COS_W), .PROM_FILE(PROM_FILE)
-      ) dut (
-          .clk_i(clk), .rst_ni(rst_n), .in_valid_i(in_valid), .in_ready_o(in_ready),
-          .alpha_n_i(alpha_n), .beta_n_i(beta_n), .alpha_l_i(alpha_l), .beta_l_i(beta_l),
-          .out_valid_o(out_valid), .out_ready_i(out_ready), .dot_o(dot));
-    end
-    default: begin : g_dut
-      polardot_paper_fast #(
-          .ANGLE_W(ANGLE_W), .COS_W(COS_W), .PROM_FILE(PROM_FILE)
-      ) dut (
-          .clk_i(clk), .rst_ni(rst_n), .in_valid_i(in_valid), .in_ready_o(in_ready),
-          .alpha_n_i(alpha_n), .beta_n_i(beta_n), .alpha_l_i(alpha_l), .beta_l_i(beta_l),
-          .out_valid_o(out_valid), .out_ready_i(out_ready), .dot_o(dot));
-    end
+      0: begin : g_dut
+        `POLARDOT_FORMAL_DUT(polardot_fig2)
+      end
+      1: begin : g_dut
+        `POLARDOT_FORMAL_DUT(polardot_pipe)
+      end
+      default: begin : g_dut
+        `POLARDOT_FORMAL_DUT(polardot_paper_fast)
+      end
     endcase
   endgenerate
+`undef POLARDOT_FORMAL_DUT
 
   // ------------------------------------------------------------------ the contract
   (* anyconst *) wire [A-1:0] t_an, t_bn, t_al, t_bl;  // the tracked vector

@@ -30,6 +30,10 @@
 //   +stall_out=P    percent of clocks out_ready is low
 //   +reset_clocks=R rising edges rst_n stays low at the start (default 2)
 //   +poison=HEX     offered with in_valid high during that reset
+//   +trace=FILE     written at every rising edge out of reset: "in_valid in_ready
+//                   out_valid out_ready dot", and the block's registers (those
+//                   the C++ benches compare with the cycle models); scripts/
+//                   mutate.py compares a mutant's with the unmutated block's
 module tb_polardot;
   parameter integer DESIGN = 0;
   parameter integer ANGLE_W = 12;
@@ -57,9 +61,19 @@ module tb_polardot;
             .alpha_n_i(alpha_n), .beta_n_i(beta_n), .alpha_l_i(alpha_l), .beta_l_i(beta_l), \
             .out_valid_o(out_valid), .out_ready_i(out_ready), .dot_o(dot)); \
       end
+  integer trace_fd = 0;  // +trace=: the handshakes and the registers, every clock
   generate
     if (DESIGN == 0) begin : g_seq
       `POLARDOT_DUT(g_dut, polardot_fig2, )
+      always @(posedge clk) begin
+        if (rst_n && trace_fd != 0) begin
+          $fwrite(trace_fd, "  %0d %0d %0d %0d %0d %0d %0d %0d %0d %0d %0d %0d %0d %0d\n",
+                  g_dut.u_dut.rg1_q, g_dut.u_dut.rg2_q, g_dut.u_dut.rg3_q, g_dut.u_dut.rg4_q,
+                  g_dut.u_dut.busy_q, g_dut.u_dut.phase_q, g_dut.u_dut.rd_valid_q,
+                  g_dut.u_dut.rd_sel_q, g_dut.u_dut.rg5_q, g_dut.u_dut.rg6_q, g_dut.u_dut.rg7_q,
+                  g_dut.u_dut.rg567_valid_q, g_dut.u_dut.out_valid_q, g_dut.u_dut.dot_q);
+        end
+      end
     end else if (DESIGN >= 2) begin : g_study
       if (DESIGN == 2 || DESIGN == 3) begin : g_kim
         `POLARDOT_DUT(g_dut, polardot_polar, `POLARDOT_COMMA .FORMULA(2) `POLARDOT_COMMA .ONE_PROM(DESIGN - 2))
@@ -71,14 +85,35 @@ module tb_polardot;
         `POLARDOT_DUT(g_dut, polardot_polar, `POLARDOT_COMMA .FORMULA(7) `POLARDOT_COMMA .ONE_PROM(DESIGN - 8))
       end else begin : g_paper_fast
         `POLARDOT_DUT(g_dut, polardot_paper_fast, )
+        always @(posedge clk) begin
+          if (rst_n && trace_fd != 0) begin
+            $fwrite(trace_fd, "  %0h %0h %0d %0d %0d %0d %0d %0d %0h\n",
+                    g_dut.u_dut.u_polar.u_shell.held_q, g_dut.u_dut.u_polar.u_shell.cos_q,
+                    g_dut.u_dut.u_polar.u_shell.g_copies.valid_q,
+                    g_dut.u_dut.u_polar.u_shell.u_out.g_stages.valid_q,
+                    g_dut.u_dut.u_polar.g_paper.u_combine.sum4_m,
+                    g_dut.u_dut.u_polar.g_paper.u_combine.sum5_m,
+                    g_dut.u_dut.u_polar.g_paper.u_combine.g2_m,
+                    g_dut.u_dut.u_polar.g_paper.u_combine.g2_p,
+                    g_dut.u_dut.u_polar.g_paper.u_combine.u_mul1.pp_q);
+          end
+        end
       end
     end else begin : g_pipe
       `POLARDOT_DUT(g_dut, polardot_pipe, )
+      always @(posedge clk) begin
+        if (rst_n && trace_fd != 0) begin
+          $fwrite(trace_fd, "  %0d %0d %0d %0d %0d %0d %0d %0d %0d\n", g_dut.u_dut.rg1_q,
+                  g_dut.u_dut.rg2_q, g_dut.u_dut.rg3_q, g_dut.u_dut.rg4_q, g_dut.u_dut.rg5_q,
+                  g_dut.u_dut.rg6_q, g_dut.u_dut.rg7_q, g_dut.u_dut.u_shell.g_copies.valid_q,
+                  g_dut.u_dut.dot_q);
+        end
+      end
     end
   endgenerate
 
   reg [4*ANGLE_W-1:0] vectors[0:MAX_N-1];
-  reg [8*512-1:0] vectors_file, results_file;
+  reg [8*512-1:0] vectors_file, results_file, trace_file;
   integer n, seed, stall_in, stall_out, fd;
   integer sent = 0, received = 0, clocks = 0, xz_clocks = 0, held_errors = 0;
   integer reset_clocks, reset_seen = 0, reset_errors = 0;
@@ -108,6 +143,10 @@ module tb_polardot;
     $readmemh(vectors_file, vectors, 0, n - 1);
     fd = $fopen(results_file, "w");
     if (fd == 0) $fatal(1, "tb_polardot: cannot write results");
+    if ($value$plusargs("trace=%s", trace_file)) begin
+      trace_fd = $fopen(trace_file, "w");
+      if (trace_fd == 0) $fatal(1, "tb_polardot: cannot write the trace");
+    end
     #1 rst_n = 1'b0;
     repeat (reset_clocks) @(posedge clk);
     rst_n    <= 1'b1;
@@ -140,6 +179,7 @@ module tb_polardot;
   // Monitor: results, hold-while-stalled, X/Z after reset.
   always @(posedge clk) begin
     if (rst_n) begin
+      if (trace_fd != 0) $fwrite(trace_fd, "%0d %0d %0d %0d %0d\n", in_valid, in_ready, out_valid, out_ready, dot);
       clocks = clocks + 1;
       if (^{in_ready, out_valid, dot} === 1'bx) xz_clocks = xz_clocks + 1;
       if (last_held && (!out_valid || dot !== last_dot)) held_errors = held_errors + 1;
@@ -152,6 +192,7 @@ module tb_polardot;
       out_ready <= !chance(stall_out);
       if (received == n) begin
         $fclose(fd);
+        if (trace_fd != 0) $fclose(trace_fd);
         $display("tb_polardot: design %0d, %0d vectors, %0d results, %0d clocks, %0d x/z, %0d hold errors, %0d of %0d reset clocks ready or valid",
                  DESIGN, sent, received, clocks, xz_clocks, held_errors, reset_errors, reset_seen);
         $finish;
@@ -159,6 +200,7 @@ module tb_polardot;
       if (clocks > 20 * n + 1000) begin
         $display("tb_polardot: TIMEOUT after %0d clocks, %0d of %0d results", clocks, received, n);
         $fclose(fd);
+        if (trace_fd != 0) $fclose(trace_fd);
         $finish;
       end
     end
