@@ -163,7 +163,7 @@ bench: build
 # the SUM3 test, then 4096 units on all cores, the first 1/16 of each under
 # back-pressure, each unit's record synced to VERIFY_DIR so that
 # running it again resumes; SHARD=K/N runs one slice.  A whole pass that
-# passes is recorded in docs/verify-exhaustive.json.
+# passes is recorded in docs/verify-exhaustive-$(DESIGN).json.
 DESIGN ?= pipe
 VERIFY_DIR ?= $(BUILD)/verify-$(DESIGN)
 SHARD ?= 1/1

@@ -16,8 +16,9 @@ same machine at the same time.  What it runs:
   Icarus Verilog            tb/rtl/icarus/tb_polardot.v on the same vectors as a
                             Verilated run, whose results it must equal
 
-The record of the last `make verify-exhaustive` (docs/verify-exhaustive.json,
-written by --record-verify) is included as it stands.
+The record of each block's last `make verify-exhaustive`
+(docs/verify-exhaustive-<design>.json, written by --record-verify) is
+included as it stands.
 
 The tools are read through their JSON (polardot-bench --json,
 polardot-sim --summary-json; scripts/tooljson.py), the RTL files through
@@ -49,7 +50,12 @@ import tooljson  # noqa: E402  (scripts/tooljson.py: the tools' JSON)
 from pages import write_atomic  # noqa: E402  (scripts/pages.py: temporary, fsync, rename)
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-VERIFY_RECORD = os.path.join(ROOT, "docs", "verify-exhaustive.json")
+VERIFY_DESIGNS = ("fig2", "pipe")
+
+
+def verify_record_path(design):
+    """docs/verify-exhaustive-<design>.json: the last full run of that block."""
+    return os.path.join(ROOT, "docs", "verify-exhaustive-%s.json" % design)
 # The blocks polardot-bench times (rtl/blocks.json): the Fig. 2 block ("seq"
 # in the figures' names) and the pipelined one.
 SEQ_BLOCK, PIPE_BLOCK = "fig2", "pipe"
@@ -343,8 +349,9 @@ def record_verify(summary_dir):
     s["rtl_commit"] = rtl_commit()
     s["machine"] = machine()
     s["tools"] = tools()
-    write_atomic(VERIFY_RECORD, json.dumps(s, indent=2, sort_keys=True) + "\n")
-    print("bench: recorded the exhaustive run in %s" % os.path.relpath(VERIFY_RECORD, ROOT))
+    path = verify_record_path(s.get("design", "pipe"))
+    write_atomic(path, json.dumps(s, indent=2, sort_keys=True) + "\n")
+    print("bench: recorded the exhaustive run in %s" % os.path.relpath(path, ROOT))
 
 
 # ------------------------------------------------------------ the page
@@ -524,12 +531,17 @@ def thread_rows(f):
     return rows
 
 
-def verify_record(data):
-    rec = data.get("verify")
-    if rec is None and os.path.exists(VERIFY_RECORD):
-        with open(VERIFY_RECORD) as fv:
-            rec = json.load(fv)
-    return rec
+def verify_records(data):
+    """The recorded full runs, one per block that has one, fig2 first."""
+    recs = []
+    for design in VERIFY_DESIGNS:
+        path = verify_record_path(design)
+        if os.path.exists(path):
+            with open(path) as fv:
+                rec = json.load(fv)
+            rec.setdefault("design", design)
+            recs.append(rec)
+    return recs
 
 
 def page_context(data):
@@ -546,7 +558,7 @@ def page_context(data):
         "threads": thread_rows(f),
         "variant_rows": rows, "best": best, "options_note": options_note(data["variants"]),
         "targets": targets(data), "phrases": phrases(data),
-        "verify": verify_record(data),
+        "verify_runs": verify_records(data),
         "pipe_file": "rtl/" + manifest["blocks"][PIPE_BLOCK]["files"][-1],
         "all_inputs": 1 << 36,
     })
@@ -748,7 +760,8 @@ def main():
     ap.add_argument("--pgo-build", default="build-pgo")
     ap.add_argument("--no-pgo", action="store_true", help="skip the profile-guided build")
     ap.add_argument("--record-verify", metavar="DIR",
-                    help="only record the finished exhaustive run in DIR (docs/verify-exhaustive.json)")
+                    help="only record the finished exhaustive run in DIR "
+                         "(docs/verify-exhaustive-<design>.json)")
     args = ap.parse_args()
     if args.record_verify:
         record_verify(args.record_verify)

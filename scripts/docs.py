@@ -27,10 +27,10 @@ The blocks and what each is made from (all from the current tree and build):
                  clocks per result of 10^5 random vectors through polardot-sim
   sim-summary    polardot-sim --corners --random 100000 --seed 1 (make sim)
   accuracy-table polardot-accuracy's sweeps at 8/8, 10/12 and 12/12, and
-                 docs/verify-exhaustive.json
+                 docs/verify-exhaustive-<design>.json
   cost-summary   the Cost and Accuracy tables of docs/hardware.md (make report)
   bench-summary  docs/performance.json (make bench)
-  verify-summary docs/verify-exhaustive.json (make verify-exhaustive)
+  verify-summary docs/verify-exhaustive-<design>.json (make verify-exhaustive)
   render-summary polardot-render's summary of make render's picture (rendered
   render-caption again into a temporary directory), and the README's caption
 
@@ -252,16 +252,36 @@ def gen_accuracy_table(ctx):
         L.append("| %s | %s | %s | %s | %s | %s s | `build/polardot-accuracy %s` |"
                  % (label, spaced(int(m.group(1))), m.group(2), m.group(4), m.group(3),
                     m.group(5), " ".join(args)))
-    rec_path = os.path.join(ROOT, "docs", "verify-exhaustive.json")
-    if os.path.exists(rec_path):
-        with open(rec_path) as f:
-            rec = json.load(f)
+    for rec in verify_records():
         if rec.get("passed"):
-            L.append("| 12/12, every distinct input, through the Verilated pipelined block | %s | "
-                     "%.4f | (not recorded) | %s | %d min on %d threads | `make verify-exhaustive` |"
-                     % (spaced(rec["vectors"]), rec["worst_lsb"], rec["worst_vector"],
-                        round(rec["wall_seconds"] / 60), rec["threads"]))
+            L.append("| 12/12, every distinct input, through the Verilated %s | %s | "
+                     "%.4f | (not recorded) | %s | %s | `make verify-exhaustive DESIGN=%s` |"
+                     % (BLOCK_NAMES[rec["design"]], spaced(rec["vectors"]), rec["worst_lsb"],
+                        rec["worst_vector"], run_time(rec), rec["design"]))
     return "\n".join(L) + "\n"
+
+
+BLOCK_NAMES = {"fig2": "Fig. 2 block", "pipe": "pipelined block"}
+
+
+def verify_records():
+    """docs/verify-exhaustive-<design>.json, the last full run of each block."""
+    recs = []
+    for design in ("fig2", "pipe"):
+        path = os.path.join(ROOT, "docs", "verify-exhaustive-%s.json" % design)
+        if os.path.exists(path):
+            with open(path) as f:
+                rec = json.load(f)
+            rec.setdefault("design", design)
+            recs.append(rec)
+    return recs
+
+
+def run_time(rec):
+    """'49 min on 2 threads', or the thread time of a resumed or split run."""
+    if rec.get("wall_seconds"):
+        return "%d min on %d threads" % (round(rec["wall_seconds"] / 60), rec["threads"])
+    return "%.1f thread-hours (resumed or split)" % (rec["thread_seconds"] / 3600)
 
 
 def committed_block(page, name):
@@ -316,16 +336,15 @@ def gen_render_caption(ctx):
 
 
 def gen_verify_summary(ctx):
-    path = os.path.join(ROOT, "docs", "verify-exhaustive.json")
-    if not os.path.exists(path):
-        raise NotMeasured("%s missing: make verify-exhaustive writes it" % path)
-    with open(path) as f:
-        rec = json.load(f)
-    return ("Here it ran to the end (%s) in %d min on %d threads: %s inputs, **%d mismatches**, "
-            "worst error %.4f LSB (at %s, the bound that [docs/accuracy.md](docs/accuracy.md) "
-            "proves).\n" % (rec["date"], round(rec["wall_seconds"] / 60), rec["threads"],
-                            spaced(rec["vectors"]), rec["mismatches"], rec["worst_lsb"],
-                            rec["worst_vector"]))
+    recs = verify_records()
+    if not recs:
+        raise NotMeasured("docs/verify-exhaustive-<design>.json missing: make verify-exhaustive "
+                          "writes them")
+    return "".join(
+        "The %s ran to the end here (%s) in %s: %s inputs, **%d mismatches**, worst error "
+        "%.4f LSB (at %s, the bound that [docs/accuracy.md](docs/accuracy.md) proves).\n"
+        % (BLOCK_NAMES[rec["design"]], rec["date"], run_time(rec), spaced(rec["vectors"]),
+           rec["mismatches"], rec["worst_lsb"], rec["worst_vector"]) for rec in recs)
 
 
 def gen_cost_summary(ctx):

@@ -171,7 +171,7 @@ def test_main_keeps_its_figures_and_the_page_renders_again_from_them(tmp_path, m
     first = page.read_text()
     kept = json.loads(saved.read_text())
     assert kept["figures"]["golden"]["min"] == d["figures"]["golden"]["min"]
-    assert "verify" not in kept  # docs/verify-exhaustive.json keeps that record
+    assert "verify" not in kept  # docs/verify-exhaustive-<design>.json keeps that record
     page.unlink()
     monkeypatch.setattr(sys, "argv", ["bench.py", "--out", str(page), "--render-from", str(saved)])
     bench.main()
