@@ -324,10 +324,10 @@ def vectors(a, n, seed):
 
 
 # ------------------------------------------------------------------ the tests
-def run(cmd, timeout, cwd=None):
+def run(cmd, timeout, cwd=None, env=None):
     try:
         p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                           timeout=timeout, cwd=cwd)
+                           timeout=timeout, cwd=cwd, env=env)
         return p.returncode, p.stdout
     except subprocess.TimeoutExpired as e:
         out = e.stdout.decode() if isinstance(e.stdout, bytes) else (e.stdout or "")
@@ -344,7 +344,7 @@ def level_formal(m, design, rtl, work):
         aig = prove.build(job, os.path.join(work, "formal"))
     except prove.ToolError as e:
         return False, "not elaborated by the harness (%s)" % str(e)[:80]
-    rc, out = run(["yosys-abc", "-c", "read_aiger %s; fold; orpos; bmc3 -F 20 -T 60" % aig], 120)
+    rc, out = run(["yosys-abc", "-c", "read_aiger %s; fold; orpos; bmc3 -F 20 -T 40" % aig], 90)
     mm = prove.ASSERTED.search(out or "")
     if mm:
         return True, "counterexample in frame %s" % mm.group(2)
@@ -473,7 +473,8 @@ def verilator_sim(design, rtl, work):
     rc, out = run(["verilator", "--binary", "--timing", "-Wno-fatal", "-Wno-lint", "-Wno-style",
                    "--Mdir", obj, "--top-module", "tb_polardot", "-j", "1",
                    "-GDESIGN=%d" % TB_DESIGN[design], '-GPROM_FILE="%s"' % table,
-                   "-GMAX_N=%d" % VECTORS, "-CFLAGS", "-O0", TB] + files, 300)
+                   "-GMAX_N=%d" % VECTORS, "-CFLAGS", "-O0", TB] + files, 300,
+                  env=dict(os.environ, OBJCACHE=shutil.which("ccache") or ""))
     if rc != 0:
         return False, "does not build under Verilator", None
     results, trace = os.path.join(work, "verilator.txt"), os.path.join(work, "verilator.trace")
