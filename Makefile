@@ -82,7 +82,7 @@ test-sanitize: deps
 	cmake --build $(SAN_BUILD) -j $(JOBS)
 	cd $(SAN_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-	  ctest -j $(JOBS) --output-on-failure -E '^(lint|synth|fuzz|formal|docs)\.'
+	  ctest -j $(JOBS) --output-on-failure -E '^(lint|synth|fuzz|formal|mutate|docs)\.'
 
 FUZZ_SECONDS ?= 300
 fuzz: deps
