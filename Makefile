@@ -90,9 +90,10 @@ fuzz: deps
 
 # The mutation score (docs/verification.md, "Mutation score"): every mutant of
 # scripts/mutate.py through lint, Icarus, the formal properties and Verilator;
-# results in $(BUILD)/mutate (a re-run resumes), the table printed.
+# results in $(BUILD)/mutate (a re-run resumes), the table written into
+# docs/verification.md.
 mutate: build
-	python3 scripts/mutate.py --jobs $(JOBS) --json $(BUILD)/mutate/mutate.json
+	python3 scripts/mutate.py --jobs $(JOBS) --json $(BUILD)/mutate/mutate.json --write-doc
 
 # The proofs, covers and mutants of docs/verification.md ("Formal proofs"):
 # make test runs them at 12/12 and 8/8 (ctest formal.*); this adds 10/14,
