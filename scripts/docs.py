@@ -266,15 +266,8 @@ BLOCK_NAMES = {"fig2": "Fig. 2 block", "pipe": "pipelined block"}
 
 def verify_records():
     """docs/verify-exhaustive-<design>.json, the last full run of each block."""
-    recs = []
-    for design in ("fig2", "pipe"):
-        path = os.path.join(ROOT, "docs", "verify-exhaustive-%s.json" % design)
-        if os.path.exists(path):
-            with open(path) as f:
-                rec = json.load(f)
-            rec.setdefault("design", design)
-            recs.append(rec)
-    return recs
+    import bench  # scripts/bench.py writes and reads them
+    return bench.verify_records({})
 
 
 def run_time(rec):
