@@ -31,6 +31,7 @@ The blocks and what each is made from (all from the current tree and build):
   cost-summary   the Cost and Accuracy tables of docs/hardware.md (make report)
   bench-summary  docs/performance.json (make bench)
   verify-summary docs/verify-exhaustive-<design>.json (make verify-exhaustive)
+  mutation-table docs/mutation.json (make mutate)
   render-summary polardot-render's summary of make render's picture (rendered
   render-caption again into a temporary directory), and the README's caption
 
@@ -66,6 +67,7 @@ EXPECTED = {
     "render-summary": ["docs/render.md"],
     "verify-summary": ["README.md"],
     "render-caption": ["README.md"],
+    "mutation-table": ["docs/verification.md"],
 }
 
 # Rates and times: refreshed by `write`, masked by `check`.
@@ -78,6 +80,7 @@ VOLATILE = {
     "render-summary": [r"(render time\s+).*"],
     "verify-summary": [],
     "render-caption": [],
+    "mutation-table": [],
 }
 
 
@@ -328,6 +331,14 @@ def gen_render_caption(ctx):
             % (size, spaced(dots), psnr, worst, "" if worst == 1 else "s"))
 
 
+def gen_mutation_table(ctx):
+    import mutate  # scripts/mutate.py: the record and its table
+    if not os.path.exists(mutate.RECORD):
+        raise NotMeasured("%s missing: make mutate writes it" % mutate.RECORD)
+    with open(mutate.RECORD) as f:
+        return mutate.doc_text(json.load(f))
+
+
 def gen_verify_summary(ctx):
     recs = verify_records()
     if not recs:
@@ -368,6 +379,7 @@ GENERATORS = {
     "verify-summary": gen_verify_summary,
     "render-caption": gen_render_caption,
     "bench-summary": gen_bench_summary,
+    "mutation-table": gen_mutation_table,
 }
 
 
