@@ -444,11 +444,17 @@ def read_trace(path):
         return None
 
 
+def design_files(design, rtl):
+    """The block's RTL files in the mutant's copy, and PROM1's 12/12 table."""
+    m = blocks.load()
+    return ([os.path.join(rtl, os.path.basename(f)) for f in blocks.sources(m, design)],
+            blocks.prom_table(m, (12, 12)))
+
+
 def icarus_sim(design, rtl, work):
     """(passed, why, trace) of the testbench under Icarus."""
     vec, expected = stimulus(work)
-    files = [os.path.join(rtl, os.path.basename(f)) for f in blocks.sources(blocks.load(), design)]
-    table = blocks.prom_table(blocks.load(), (12, 12))
+    files, table = design_files(design, rtl)
     vvp = os.path.join(work, "tb.vvp")
     rc, out = run(["iverilog", "-g2012", "-o", vvp, "-s", "tb_polardot",
                    "-Ptb_polardot.DESIGN=%d" % TB_DESIGN[design],
@@ -468,7 +474,7 @@ def verilator_sim(design, rtl, work):
     file: it resolves the testbench's unused branches too)."""
     vec, expected = stimulus(work)
     files = sorted(os.path.join(rtl, f) for f in os.listdir(rtl) if f.endswith(".v"))
-    table = blocks.prom_table(blocks.load(), (12, 12))
+    table = design_files(design, rtl)[1]
     obj = os.path.join(work, "obj_dir")
     rc, out = run(["verilator", "--binary", "--timing", "-Wno-fatal", "-Wno-lint", "-Wno-style",
                    "--Mdir", obj, "--top-module", "tb_polardot", "-j", "1",
@@ -489,9 +495,8 @@ def level_icarus(m, design, rtl, work):
 
 
 def level_lint(m, design, rtl, work):
-    files = [os.path.join(rtl, os.path.basename(f)) for f in blocks.sources(blocks.load(), design)]
+    files, table = design_files(design, rtl)
     top = blocks.load()["blocks"][design]["top"]
-    table = blocks.prom_table(blocks.load(), (12, 12))
     rc, out = run(["verilator", "--lint-only", "-Wall", LINT_VLT, "--top-module", top,
                    '-GPROM_FILE="%s"' % table] + files, 120)
     if rc != 0:

@@ -30,18 +30,24 @@
 namespace {
 
 using polardot::sim::Harness;
+// A run that found nothing wrong returns "" (Catch prints what it got).
+auto AllRight() {
+    return Catch::Matchers::Equals(std::string());
+}
 using polardot::sim::sign_extend;
 
-// Every (a, b) of two W-bit signed operands; with registered slices
-// (REG = 1) the product of the pair taken at an edge shows after it.
+// "" when every (a, b) of two W-bit signed operands gives a * b, else how
+// many did not and the first; with registered slices (REG = 1) the product
+// of the pair taken at an edge shows after it.
 template <class Model>
-std::uint64_t multiply_every_pair(int w, bool registered, std::string& first_bad) {
+std::string multiply_every_pair(int w, bool registered) {
     Harness<Model> h;
     auto& t = h.top();
     const std::int64_t lo = -(std::int64_t{1} << (w - 1));
     const std::int64_t hi = std::int64_t{1} << (w - 1);
     const std::uint32_t mask = (std::uint32_t{1} << w) - 1U;
     std::uint64_t bad = 0;
+    std::string first_bad;
     t.en_i = 1;
     for (std::int64_t a = lo; a < hi; ++a) {
         t.a_i = static_cast<std::uint32_t>(a) & mask;
@@ -60,7 +66,7 @@ std::uint64_t multiply_every_pair(int w, bool registered, std::string& first_bad
             }
         }
     }
-    return bad;
+    return bad ? std::to_string(bad) + " wrong, the first " + first_bad : std::string();
 }
 
 // A registered MUL1 holds its product while en_i is low.
@@ -81,14 +87,16 @@ bool holds_while_disabled(int w) {
     return sign_extend(t.p_o, 2 * w) == -35;
 }
 
-// Every angle through the cosine unit (a read registers on the edge).
+// Every angle through the cosine unit (a read registers on the edge): ""
+// when each gives the contract's cosine, else how many did not and the first.
 template <class Model>
-std::uint64_t cos_every_angle(int angle_w, int cos_w, std::string& first_bad) {
+std::string cos_every_angle(int angle_w, int cos_w) {
     Harness<Model> h(false, std::string(POLARDOT_PROM_DIR) + "/polardot_cos_a" +
                                 std::to_string(angle_w) + "_c" + std::to_string(cos_w) + ".hex");
     auto& t = h.top();
     const polardot::contract::Table contract(angle_w, cos_w);
     std::uint64_t bad = 0;
+    std::string first_bad;
     t.en_i = 1;
     for (std::uint32_t a = 0; a < (std::uint32_t{1} << angle_w); ++a) {
         t.angle_i = a;
@@ -100,62 +108,41 @@ std::uint64_t cos_every_angle(int angle_w, int cos_w, std::string& first_bad) {
                         std::to_string(want);
         }
     }
-    return bad;
+    return bad ? std::to_string(bad) + " wrong, the first " + first_bad : std::string();
 }
 
 }  // namespace
 
 TEST_CASE("MUL1 multiplies every pair of 10-bit operands (8/8): one slice, and four registered",
           "[units]") {
-    std::string bad_one, bad_four;
-    const std::uint64_t wrong_one = multiply_every_pair<Vpolardot_mul_w10_c1_r0>(10, false, bad_one);
-    const std::uint64_t wrong_four = multiply_every_pair<Vpolardot_mul_w10_c4_r1>(10, true, bad_four);
-    INFO(bad_one << " " << bad_four);
-    CHECK(wrong_one == 0);
-    CHECK(wrong_four == 0);
+    CHECK_THAT(multiply_every_pair<Vpolardot_mul_w10_c1_r0>(10, false), AllRight());
+    CHECK_THAT(multiply_every_pair<Vpolardot_mul_w10_c4_r1>(10, true), AllRight());
     CHECK(holds_while_disabled<Vpolardot_mul_w10_c4_r1>(10));
 }
 
 TEST_CASE("MUL1 multiplies every pair of 14-bit operands (12/12): one slice", "[units]") {
-    std::string bad;
-    const std::uint64_t wrong = multiply_every_pair<Vpolardot_mul_w14_c1_r0>(14, false, bad);
-    INFO(bad);
-    CHECK(wrong == 0);
+    CHECK_THAT(multiply_every_pair<Vpolardot_mul_w14_c1_r0>(14, false), AllRight());
 }
 
 TEST_CASE("MUL1 multiplies every pair of 14-bit operands (12/12): four registered slices",
           "[units]") {
-    std::string bad;
-    const std::uint64_t wrong = multiply_every_pair<Vpolardot_mul_w14_c4_r1>(14, true, bad);
-    INFO(bad);
-    CHECK(wrong == 0);
+    CHECK_THAT(multiply_every_pair<Vpolardot_mul_w14_c4_r1>(14, true), AllRight());
     CHECK(holds_while_disabled<Vpolardot_mul_w14_c4_r1>(14));
 }
 
 TEST_CASE("MUL1 multiplies every pair of 16-bit operands (10/14): one slice", "[.long][units]") {
-    std::string bad;
-    const std::uint64_t wrong = multiply_every_pair<Vpolardot_mul_w16_c1_r0>(16, false, bad);
-    INFO(bad);
-    CHECK(wrong == 0);
+    CHECK_THAT(multiply_every_pair<Vpolardot_mul_w16_c1_r0>(16, false), AllRight());
 }
 
 TEST_CASE("MUL1 multiplies every pair of 16-bit operands (10/14): four registered slices",
           "[.long][units]") {
-    std::string bad;
-    const std::uint64_t wrong = multiply_every_pair<Vpolardot_mul_w16_c4_r1>(16, true, bad);
-    INFO(bad);
-    CHECK(wrong == 0);
+    CHECK_THAT(multiply_every_pair<Vpolardot_mul_w16_c4_r1>(16, true), AllRight());
     CHECK(holds_while_disabled<Vpolardot_mul_w16_c4_r1>(16));
 }
 
 TEST_CASE("the cosine unit with each committed table gives the contract's cosine of every angle",
           "[units]") {
-    std::string bad12, bad8, bad10;
-    const std::uint64_t wrong12 = cos_every_angle<Vpolardot_cos_a12_c12>(12, 12, bad12);
-    const std::uint64_t wrong8 = cos_every_angle<Vpolardot_cos_a8_c8>(8, 8, bad8);
-    const std::uint64_t wrong10 = cos_every_angle<Vpolardot_cos_a10_c14>(10, 14, bad10);
-    INFO(bad12 << " " << bad8 << " " << bad10);
-    CHECK(wrong12 == 0);
-    CHECK(wrong8 == 0);
-    CHECK(wrong10 == 0);
+    CHECK_THAT(cos_every_angle<Vpolardot_cos_a12_c12>(12, 12), AllRight());
+    CHECK_THAT(cos_every_angle<Vpolardot_cos_a8_c8>(8, 8), AllRight());
+    CHECK_THAT(cos_every_angle<Vpolardot_cos_a10_c14>(10, 14), AllRight());
 }
