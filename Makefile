@@ -164,9 +164,13 @@ bench: build
 # the SUM3 test, then 4096 units on all cores, the first 1/16 of each under
 # back-pressure, each unit's record synced to VERIFY_DIR so that
 # running it again resumes; SHARD=K/N runs one slice.  A whole pass that
-# passes is recorded in docs/verify-exhaustive-$(DESIGN).json.
+# passes is recorded in docs/verify-exhaustive-$(DESIGN).json.  VERIFY_DIR
+# is by default the committed logs of the recorded run, so that a run can
+# span sessions and anyone can merge its logs again; the logs name the RTL
+# they ran on, and polardot-verify refuses them for any other
+# (VERIFY_DIR=$(BUILD)/verify for a run of your own).
 DESIGN ?= pipe
-VERIFY_DIR ?= $(BUILD)/verify-$(DESIGN)
+VERIFY_DIR ?= docs/verify-exhaustive-$(DESIGN)
 SHARD ?= 1/1
 verify-exhaustive: build
 	$(BUILD)/polardot-verify --design $(DESIGN) --out $(VERIFY_DIR) --shard $(SHARD) --threads $(JOBS)

@@ -147,7 +147,7 @@ bool parse_record(const std::string& line, UnitRecord& r) {
 }
 
 std::string format_sum3(const Space& sp, const Sum3Record& r) {
-    return "sum3 design=" + sp.design + " widths=" + widths_text(sp.widths) + " pairs=" + std::to_string(r.pairs) +
+    return "sum3 design=" + sp.design + " rtl=" + sp.rtl + " widths=" + widths_text(sp.widths) + " pairs=" + std::to_string(r.pairs) +
            " sum3_mismatches=" + std::to_string(r.sum3_mismatches) +
            " result_mismatches=" + std::to_string(r.result_mismatches) +
            " seconds=" + real(r.seconds, 6) + " first=" + squash(r.first_mismatch) + " end";
@@ -160,7 +160,7 @@ std::optional<Sum3Record> read_sum3(const std::string& dir, const Space& sp) {
     const auto f = fields(line);
     if (line.rfind("sum3 ", 0) != 0 || f.count("widths") == 0 ||
         f.at("widths") != widths_text(sp.widths) || f.count("design") == 0 ||
-        f.at("design") != sp.design) {
+        f.at("design") != sp.design || f.count("rtl") == 0 || f.at("rtl") != sp.rtl) {
         return std::nullopt;
     }
     try {
@@ -188,7 +188,7 @@ std::string shard_log_path(const std::string& dir, const ShardSpec& shard) {
 }
 
 std::string shard_header(const Space& sp, const ShardSpec& shard) {
-    return "polardot-verify 2 design=" + sp.design + " widths=" + widths_text(sp.widths) +
+    return "polardot-verify 3 design=" + sp.design + " rtl=" + sp.rtl + " widths=" + widths_text(sp.widths) +
            " pressure=" + (sp.pressure_share ? "1/" + std::to_string(sp.pressure_share) : "0") +
            " shard=" + shard.text();
 }
@@ -293,6 +293,7 @@ unsigned split_in(const std::string& dir) {
 MergedSummary merge_shards(const std::string& dir, const Space& sp) {
     MergedSummary s;
     s.design = sp.design;
+    s.rtl = sp.rtl;
     s.widths = sp.widths;
     s.pressure_share = sp.pressure_share;
     s.units = unit_count(sp.widths);
@@ -369,7 +370,8 @@ std::string format_summary(const MergedSummary& s) {
     std::ostringstream o;
     char b[160];
     o << "polardot-verify summary: " << design_title(s.design)
-      << " against the golden model, ANGLE_W=" << s.widths.angle_w << " COS_W=" << s.widths.cos_w << "\n";
+      << " against the golden model, ANGLE_W=" << s.widths.angle_w << " COS_W=" << s.widths.cos_w << "\n"
+      << "  RTL                " << (s.rtl.empty() ? "-" : s.rtl) << " (SHA-256 of its source files)\n";
     if (s.sum3) {
         o << "  SUM3 test          " << s.sum3->pairs << " (beta_n, beta_l) pairs, "
           << s.sum3->sum3_mismatches << " SUM3 mismatches, " << s.sum3->result_mismatches
@@ -416,7 +418,8 @@ std::string format_summary(const MergedSummary& s) {
 
 std::string summary_json(const MergedSummary& s, double wall_seconds, unsigned threads) {
     std::ostringstream o;
-    o << "{\n  \"design\": \"" << s.design << "\",\n  \"pressure_share\": " << s.pressure_share
+    o << "{\n  \"design\": \"" << s.design << "\",\n  \"rtl\": \"" << s.rtl
+      << "\",\n  \"pressure_share\": " << s.pressure_share
       << ",\n  \"angle_w\": " << s.widths.angle_w << ",\n  \"cos_w\": " << s.widths.cos_w
       << ",\n  \"shards\": " << s.shards << ",\n  \"shards_complete\": " << s.shards_complete
       << ",\n  \"units\": " << s.units << ",\n  \"units_done\": " << s.units_done

@@ -25,12 +25,18 @@
 
 namespace polardot::sim {
 
-// What a run covers: the block (fig2 or pipe), its widths, and the share
-// of each unit run under back-pressure (the first 1/pressure_share of its
-// vectors, with random pauses of input valid and output ready; 0: none).
-// Every log names all three, and logs of another run are refused.
+// What a run covers: the block (fig2 or pipe), the RTL it was Verilated
+// from, its widths, and the share of each unit run under back-pressure (the
+// first 1/pressure_share of its vectors, with random pauses of input valid
+// and output ready; 0: none).  Every log names all four, and logs of another
+// run are refused, so a run resumed on other sessions or machines, or merged
+// from them, is one run of one RTL.
 struct Space {
     std::string design = "pipe";
+    // The first 16 hex digits of a SHA-256 over the block's source files
+    // (sim/verify/CMakeLists.txt computes it when the build is configured);
+    // "" in the unit tests of the logs.
+    std::string rtl;
     Widths widths{12, 12};
     unsigned pressure_share = 16;
 };
@@ -141,6 +147,7 @@ private:
 // Every shard log of a directory merged.
 struct MergedSummary {
     std::string design;
+    std::string rtl;  // Space::rtl of the run
     Widths widths{};
     unsigned pressure_share = 0;
     unsigned shards = 0;               // N of the split

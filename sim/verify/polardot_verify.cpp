@@ -468,6 +468,7 @@ int main(int argc, char** argv) {
         std::cerr << "polardot-verify: " << e.what() << '\n';
         return 2;
     }
+    o.space.rtl = o.space.design == "fig2" ? POLARDOT_RTL_ID_FIG2 : POLARDOT_RTL_ID_PIPE;
     o.space.widths =
         widths == "8:8" ? Widths{8, 8} : widths == "10:14" ? Widths{10, 14} : Widths{12, 12};
     const Widths& w = o.space.widths;

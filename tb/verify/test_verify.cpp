@@ -278,11 +278,46 @@ TEST_CASE("logs of another split or other widths are refused", "[verify]") {
     const std::string other = fresh_dir("widths");
     {
         std::ofstream f(other + "/shard-1-of-1.log");
-        f << shard_header(Space{"pipe", Widths{12, 12}, 16}, {1, 1}) << "\n";
+        f << shard_header(Space{"pipe", "", Widths{12, 12}, 16}, {1, 1}) << "\n";
     }
     const Run w = verify("--out " + other);
     CHECK(w.status == 2);
     CHECK(w.out.find("is from another run") != std::string::npos);
+}
+
+TEST_CASE("logs of other RTL are refused: the header names the block's source files' hash",
+          "[verify]") {
+    const std::string dir = fresh_dir("rtl");
+    REQUIRE(verify("--out " + dir + " --max-units 1 --no-sum3").status == 3);
+    const std::string log = dir + "/shard-1-of-1.log";
+    std::string header;
+    std::string record;
+    {
+        std::ifstream in(log);
+        std::getline(in, header);
+        std::getline(in, record);
+    }
+    std::smatch m;
+    REQUIRE(std::regex_search(header, m, std::regex(" rtl=([0-9a-f]{16}) ")));
+    const std::string id = m[1];
+    // The same run on RTL whose hash differs in one digit.
+    std::string forged = header;
+    forged.replace(m.position(1), 1, id[0] == '0' ? "1" : "0");
+    {
+        std::ofstream out(log, std::ios::trunc);
+        out << forged << "\n" << record << "\n";
+    }
+    const Run r = verify("--out " + dir + " --max-units 1 --no-sum3");
+    INFO(r.out);
+    CHECK(r.status == 2);
+    CHECK(r.out.find("is from another run") != std::string::npos);
+    CHECK(r.out.find("rtl=" + id) != std::string::npos);  // the message names both
+    // The summary names the RTL too.
+    const Run fig2 = verify("--design fig2 --out " + fresh_dir("rtl-fig2") + " --max-units 1");
+    CHECK(fig2.out.find("RTL                ") != std::string::npos);
+    const std::string fig2_id = field(fig2.out, "RTL");
+    CHECK(std::regex_match(fig2_id, std::regex("[0-9a-f]{16}")));
+    CHECK(fig2_id != id);  // another block, other files
 }
 
 TEST_CASE("bad options get a message and exit status 2", "[verify]") {
