@@ -15,11 +15,12 @@ endforeach()
 
 # The reduction and the control paths on Yosys' netlist (formal/structure.py):
 # rg2_q and rg4_q reach nothing but SUM3, in_ready_o and out_valid_o depend
-# on no angle; and the mutants that break each are caught.
-add_test(NAME lint.structure_reduction_and_control
+# on no angle, in_ready_o comes from registers; and the mutants that break
+# each are caught.
+add_test(NAME lint.structure_reduction_control_ready
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/structure.py --with-mutants
                  --json ${PROJECT_BINARY_DIR}/formal/structure.json)
-set_tests_properties(lint.structure_reduction_and_control PROPERTIES TIMEOUT 300 LABELS lint)
+set_tests_properties(lint.structure_reduction_control_ready PROPERTIES TIMEOUT 300 LABELS lint)
 
 # The fixed sample of the mutation score (scripts/mutate.py --sample): each
 # must be killed, so the score cannot quietly decay; make mutate runs all.

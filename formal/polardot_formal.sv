@@ -36,8 +36,10 @@
 // reached, which must FAIL: the witness that the property is not vacuous):
 //   integrity  the result offered when the tracked vector is the oldest
 //              inside is the contract applied to it
-//   latency    while out_ready stays high, the tracked vector leaves LATENCY
-//              clocks after it was taken (clock 0), never later
+//   latency    while out_ready stays high, the tracked vector leaves at most
+//              WAIT clocks after it was taken (clock 0): LATENCY, plus 2 in
+//              the shell's blocks when their skid spares were full from an
+//              earlier stall
 //   quiet      while vectors are inside and out_ready is high, a result
 //              leaves at least every LATENCY clocks (no state where nothing
 //              moves)
@@ -85,7 +87,15 @@ module polardot_formal #(
   localparam integer PW = 2 * COS_W + 4;  // S * I and D: signed, x 2^-(2 COS_W + 1)
   localparam integer STAGES = (DESIGN == 2) ? 2 : 0;  // arithmetic stages (paper_fast)
   localparam integer LATENCY = (DESIGN == 0) ? 6 : 4 + STAGES;  // taken in clock 0, offered in LATENCY
-  localparam integer DEPTH = 4 + STAGES;  // places a vector can be in (sv below)
+  // The longest wait with out_ready high since the vector was taken: the
+  // latency, and in the shell's blocks up to WAIT_EXTRA clocks more, when
+  // its skid spares were full from a stall before the vector came.
+  localparam integer WAIT_EXTRA = (DESIGN == 0) ? 0 : 2;
+  localparam integer WAIT = LATENCY + WAIT_EXTRA;
+  // Places a vector can be in (sv below): fig2's four; the shell's two skid
+  // spares (rtl/polardot_skid.v), held_q, the reads, cos_q, the arithmetic's
+  // stages and dot_q.
+  localparam integer DEPTH = (DESIGN == 0) ? 4 : 6 + STAGES;
   localparam integer CAPACITY = (DESIGN == 0) ? 3 : DEPTH;
   localparam integer NROM = (DESIGN == 0) ? 1 : 3;  // PROM1 copies
 
@@ -174,6 +184,11 @@ module polardot_formal #(
   (* keep *) wire signed [DW-1:0]     p_mul_b;
   (* keep *) wire signed [PW-1:0]     p_mul_p;
   // polardot_pipe, polardot_paper_fast (u_shell of rtl/polardot_shell.v):
+  (* keep *) wire                     p_in_spare_valid;  // u_shell.u_skid: a word held_q has not taken
+  (* keep *) wire [4*A-1:0]           p_in_spare;  // ... the word {aN, bN, aL, bL}
+  (* keep *) wire                     p_dot_valid;  // u_out.out_valid_q: dot_q holds a result
+  (* keep *) wire signed [DW-1:0]     p_dot_q;  // ... the result
+  (* keep *) wire                     p_out_spare_valid;  // u_out.u_skid: a result the port has not taken
   (* keep *) wire [3:1]               p_valid;  // valid_q: held_q, the PROM reads, cos_q
   (* keep *) wire [4*A-1:0]           p_held;  // held_q {aN, bN, aL, bL}
   (* keep *) wire [3*CW-1:0]          p_rd;  // the three cosines read, {C, G1, G2}
@@ -275,7 +290,7 @@ module polardot_formal #(
       integrity : assert (dot == c_dot);
     end
     if (`POLARDOT_CHECK("latency")) begin
-      latency : assert (!(f_inside && f_ready_run && f_age > LATENCY));
+      latency : assert (!(f_inside && f_ready_run && f_age > WAIT));
     end
     if (`POLARDOT_CHECK("quiet")) begin
       quiet : assert (f_quiet < LATENCY);
@@ -304,8 +319,8 @@ module polardot_formal #(
     if (`POLARDOT_COVER("integrity")) begin  // a result held, taken behind another, after a drop
       c_integrity : assert (!(out_fire && f_oldest && f_saw_stall && f_was_behind && f_after_drop));
     end
-    if (`POLARDOT_COVER("latency")) begin  // the tracked result leaves exactly at LATENCY
-      c_latency : assert (!(out_fire && f_oldest && f_ready_run && f_age == LATENCY));
+    if (`POLARDOT_COVER("latency")) begin  // the tracked result leaves exactly at WAIT: the bound is tight
+      c_latency : assert (!(out_fire && f_oldest && f_ready_run && f_age == WAIT));
     end
     if (`POLARDOT_COVER("quiet")) begin  // the bound is reached: it is tight
       c_quiet : assert (!(f_quiet == LATENCY - 1));
@@ -379,27 +394,33 @@ module polardot_formal #(
         end
       end
     end else if (DESIGN == 1) begin : g_inv_pipe
-      // held_q (3), the PROM reads (2), cos_q (1), dot_q (0).
-      assign sv = {p_valid[1], p_valid[2], p_valid[3], out_valid};
+      // The input spare (5), held_q (4), the PROM reads (3), cos_q (2),
+      // dot_q (1), the output spare (0): the port shows the oldest.
+      assign sv = {p_in_spare_valid, p_valid[1], p_valid[2], p_valid[3], p_dot_valid,
+                   p_out_spare_valid};
       always @(posedge clk) begin
         if (ALL && rst_n) begin
-          inv_cos : assert (!at[1] || p_cos == c_cos3);
-          inv_rd : assert (!at[2] || p_rd == c_cos3);
-          inv_held : assert (!at[3] || p_held == {t_an, t_bn, t_al, t_bl});
+          inv_dot : assert (!at[1] || p_dot_q == c_dot);
+          inv_cos : assert (!at[2] || p_cos == c_cos3);
+          inv_rd : assert (!at[3] || p_rd == c_cos3);
+          inv_held : assert (!at[4] || p_held == {t_an, t_bn, t_al, t_bl});
+          inv_spare : assert (!at[5] || p_in_spare == {t_an, t_bn, t_al, t_bl});
         end
       end
     end else begin : g_inv_paper_fast
-      // held_q (5), the PROM reads (4), cos_q (3), u_combine's two stages
-      // (2, 1), dot_q (0).
-      assign sv = {p_valid[1], p_valid[2], p_valid[3], p_stage_valid[1], p_stage_valid[2],
-                   out_valid};
+      // The input spare (7), held_q (6), the PROM reads (5), cos_q (4),
+      // u_combine's two stages (3, 2), dot_q (1), the output spare (0).
+      assign sv = {p_in_spare_valid, p_valid[1], p_valid[2], p_valid[3], p_stage_valid[1],
+                   p_stage_valid[2], p_dot_valid, p_out_spare_valid};
       always @(posedge clk) begin
         if (ALL && rst_n) begin
-          inv_mul : assert (!at[1] || (p_mul_a == c_s && p_mul_b == c_i && p_g2_p == c_g2));
-          inv_sums : assert (!at[2] || (p_sum4_m == c_s && p_sum5_m == c_i && p_g2_m == c_g2));
-          inv_cos : assert (!at[3] || p_cos == c_cos3);
-          inv_rd : assert (!at[4] || p_rd == c_cos3);
-          inv_held : assert (!at[5] || p_held == {t_an, t_bn, t_al, t_bl});
+          inv_dot : assert (!at[1] || p_dot_q == c_dot);
+          inv_mul : assert (!at[2] || (p_mul_a == c_s && p_mul_b == c_i && p_g2_p == c_g2));
+          inv_sums : assert (!at[3] || (p_sum4_m == c_s && p_sum5_m == c_i && p_g2_m == c_g2));
+          inv_cos : assert (!at[4] || p_cos == c_cos3);
+          inv_rd : assert (!at[5] || p_rd == c_cos3);
+          inv_held : assert (!at[6] || p_held == {t_an, t_bn, t_al, t_bl});
+          inv_spare : assert (!at[7] || p_in_spare == {t_an, t_bn, t_al, t_bl});
         end
       end
     end

@@ -53,6 +53,11 @@ JOB_SECONDS = 300
 # What each probe of the harness views, per design (flattened names; the
 # harness's p_* wires are connected to them after flatten).
 SHELL = {
+    "p_in_spare_valid": "{s}.u_skid.spare_valid_q",
+    "p_in_spare": "{s}.u_skid.spare_q",
+    "p_dot_valid": "{s}.u_out.out_valid_q",
+    "p_dot_q": "{s}.u_out.dot_q",
+    "p_out_spare_valid": "{s}.u_out.u_skid.spare_valid_q",
     "p_valid": "{s}.g_copies.valid_q",
     "p_held": "{s}.held_q",
     "p_rd": "{s}.g_copies.rd",
@@ -97,12 +102,21 @@ PROBES["paper_fast"].update({
 })
 
 
-def probe_connections(design, widths):
+# Probes that only the stage invariants (CHECK=all) read.  Without the
+# invariants, and in a mutant that stops using one, the register they view
+# may feed nothing the properties look at, so Yosys removes its name; these
+# probes then stay free.
+INVARIANT_ONLY = {"p_dot_q", "p_in_spare"}
+
+
+def probe_connections(design, widths, check="all"):
     """connect commands; the multi-copy slices are given by element."""
     a, c = widths
     aw = a - 2
     lines = []
     for probe, path in PROBES[design].items():
+        if probe in INVARIANT_ONLY and check != "all":
+            continue
         m = re.fullmatch(r"(p_rom_(rd|addr|data))\[(\d)\]", probe)
         if m:
             width = {"rd": 1, "addr": aw, "data": c}[m.group(2)]
@@ -145,7 +159,7 @@ def yosys_script(design, widths, check, rtl_dir, aig):
         # connect -set misses readers of a wire that still has aliases
         # (wire x = p[..]); opt_clean merges them first.
         "opt_clean",
-    ] + probe_connections(design, widths) + [
+    ] + probe_connections(design, widths, check) + [
         "async2sync",
         "dffunmap",
         "setundef -anyseq -undriven",

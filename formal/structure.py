@@ -13,6 +13,10 @@ script follows its signal bits:
              sweep over (alpha_n, alpha_l, SUM3) covers every input.
   control    in_ready_o and out_valid_o depend on no data: their fan-in,
              through every register, reaches none of the four angle inputs.
+  ready_reg  in_ready_o comes from registers: its combinational fan-in, up
+             to the registers' outputs, reaches no input pin but the reset
+             (in polardot_pipe the input skid's spare flag; so out_ready_i
+             has no combinational path to in_ready_o).
 
 Bit-parallel cells (multiplexers, registers, bitwise gates) are followed bit
 by bit; every other cell makes each output bit depend on all its inputs.
@@ -41,6 +45,7 @@ import blocks  # noqa: E402  (scripts/blocks.py)
 DESIGNS = ("fig2", "pipe")
 ANGLES = ("alpha_n_i", "beta_n_i", "alpha_l_i", "beta_l_i")
 CONTROLS = ("in_ready_o", "out_valid_o")
+PINS = ANGLES + ("in_valid_i", "out_ready_i")  # every input but the clock and the reset
 # Cells whose output bit i depends on input bit i of these ports (and on
 # every bit of the other inputs: select, enable, clock, reset).
 BITWISE = {
@@ -99,17 +104,21 @@ class Netlist:
                         todo.append(out)
         return seen, cells
 
-    def backward(self, start, lanes_only=False):
+    def backward(self, start, lanes_only=False, registers=True):
         """Bits the `start` bits depend on, through every cell; with
         lanes_only, only through the data lanes of bit-parallel cells (a
         register's D, a multiplexer's A and B): the bits that carry a value
-        into `start` unchanged, not those that select or enable it."""
+        into `start` unchanged, not those that select or enable it.  With
+        registers=False, the combinational fan-in only: a register's output
+        is reached but not crossed."""
         seen, todo = set(start), list(start)
         while todo:
             b = todo.pop()
             if b not in self.driver:
                 continue
             cell, port, i = self.driver[b]
+            if not registers and "dff" in self.cells[cell]["type"]:
+                continue
             lanes = BITWISE.get(self.cells[cell]["type"])
             if lanes_only and not lanes:
                 continue
@@ -177,7 +186,14 @@ def check_control(n):
     return ok, report
 
 
-CHECKS = {"reduction": check_reduction, "control": check_control}
+def check_ready_reg(n):
+    pins = {b: name for name in PINS for b in n.bits(name)}
+    cone = n.backward(n.bits("in_ready_o"), registers=False)
+    hit = sorted({pins[b] for b in cone if b in pins})
+    return not hit, {"in_ready_o": hit}
+
+
+CHECKS = {"reduction": check_reduction, "control": check_control, "ready_reg": check_ready_reg}
 
 
 def mutant_runs():
@@ -230,6 +246,12 @@ def main(argv=None):
             design, "in_ready_o and out_valid_o depend on no angle" if ok else "BROKEN",
             "" if ok else "; " + "; ".join("%s depends on %s" % (k, ", ".join(v))
                                            for k, v in info.items() if v)))
+        ok, info = check_ready_reg(n)
+        results.append({"design": design, "check": "ready_reg", "passed": ok,
+                        "depends_on": info})
+        print("structure %s ready_reg: %s" % (
+            design, "in_ready_o comes from registers (and the reset)" if ok else
+            "BROKEN; in_ready_o depends combinationally on " + ", ".join(info["in_ready_o"])))
     if args.json:
         with open(args.json, "w") as f:
             json.dump({"checks": results}, f, indent=2)

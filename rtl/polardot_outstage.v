@@ -4,13 +4,18 @@
 // built on it) and of polardot_cart: the valid bits of the arithmetic's
 // register stages, and the output register with its valid/ready handshake.
 //
-//   operands (valid_i) --> [stage 1] --> ... --> [stage STAGES] --> dot_q --> dot_o
-//                          stage_en_o[0]         stage_en_o[STAGES-1]
+//   operands (valid_i) --> [stage 1] --> ... --> [stage STAGES] --> dot_q --> u_skid --> dot_o
+//                          stage_en_o[0]         stage_en_o[STAGES-1]    (spare_q)
 //
 // The arithmetic holds its own pipeline registers (STAGES of them between
 // its operands and its result) and loads stage j on stage_en_o[j-1]; this
 // module keeps the matching valid bits.  Every stage loads when the one
-// after it is empty or moving on, so bubbles close up.
+// after it is empty or moving on, so bubbles close up.  dot_q hands its
+// result to the port through a skid buffer (polardot_skid), whose ready is
+// a register: out_ready_i drives the skid's spare and nothing else, so the
+// stage enables, and the input ready behind them, no longer wait on it.
+// A result passes the skid in the same clock while its spare is empty;
+// when the port stalls, one more result moves into the spare.
 //
 // Parameters
 //   WIDTH   result width
@@ -23,7 +28,7 @@
 //   stage_en_o     max(STAGES,1)      load enable of each arithmetic stage
 //   result_i           WIDTH          the arithmetic's result
 //   out_valid_o, out_ready_i  1       output handshake
-//   dot_o              WIDTH          the result register
+//   dot_o              WIDTH          the skid's spare while it is full, else dot_q
 module polardot_outstage #(
     parameter integer WIDTH  = 14,
     parameter integer STAGES = 0
@@ -48,7 +53,8 @@ module polardot_outstage #(
 
   reg             out_valid_q;
   reg [WIDTH-1:0] dot_q;  // the result, as the arithmetic gives it
-  wire            en_out = !out_valid_q || out_ready_i;  // dot_q loads
+  wire            skid_ready;  // u_skid's spare is empty: a register
+  wire            en_out = !out_valid_q || skid_ready;  // dot_q loads
   wire            last_valid;  // the arithmetic's last stage holds a result
 
   generate
@@ -94,8 +100,18 @@ module polardot_outstage #(
     end
   end
 
-  assign out_valid_o = out_valid_q;
-  assign dot_o       = dot_q;
+  polardot_skid #(
+      .WIDTH(WIDTH)
+  ) u_skid (
+      .clk_i  (clk_i),
+      .rst_ni (rst_ni),
+      .valid_i(out_valid_q),
+      .ready_o(skid_ready),
+      .data_i (dot_q),
+      .valid_o(out_valid_o),
+      .ready_i(out_ready_i),
+      .data_o (dot_o)
+  );
 
 endmodule
 `default_nettype wire

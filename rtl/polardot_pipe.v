@@ -30,9 +30,12 @@
 //
 // Flow control: every stage holds a valid bit and loads when the stage
 // after it is empty or moving on, so bubbles close up and a stalled output
-// holds back only what is behind it.  in_ready_o therefore depends on
-// out_ready_i combinationally (through the stage enables), as valid/ready
-// allows; valid never depends on ready.
+// holds back only what is behind it.  A skid buffer at each end of the
+// shell (polardot_skid) keeps that chain of enables between registers:
+// in_ready_o is a register (the input skid's spare is empty), and
+// out_ready_i drives only the output skid.  The skids add no clock to the
+// latency; under stalls they hold one vector each, so at most six vectors
+// are inside.  Valid never depends on ready.
 //
 // Reset: while rst_ni is low, in_ready_o and out_valid_o are low, so a
 // vector offered during reset is not taken and no result is offered.

@@ -13,10 +13,10 @@
 // cos_o into its arithmetic (STAGES register stages, stage j loading on
 // stage_en_o[j-1]) and returns the result on result_i.
 //
-//   in_data_i -> held_q --addr_i--> reads --> cos_q --cos_o--> [arithmetic] --result_i--> dot_q
-//                                                                STAGES        (u_out)
+//   in_data_i -> u_skid -> held_q --addr_i--> reads --> cos_q --cos_o--> [arithmetic] --result_i--> dot_q -> u_out.u_skid -> dot_o
+//                                                                          STAGES          (u_out)
 //
-// Two ways to read the cosines:
+// Two ways to read the cosines (held_q is loaded from the input skid, u_skid):
 //
 //   ONE_PROM = 0: LOOKUPS copies of PROM1 (cosine units), all read in the
 //   same clock; a new word every clock.
@@ -42,8 +42,12 @@
 //   ONE_PROM = 0: cos_o complete in clock 3, L = 4 + STAGES.
 //   ONE_PROM = 1: reads in clocks 1..LOOKUPS, cos_o complete in clock
 //                 LOOKUPS + 2, L = LOOKUPS + 3 + STAGES.
-// in_ready_o depends on out_ready_i combinationally in both modes (through
-// the stage enables; valid/ready allows it); no valid waits for a ready.
+// The skid buffers at both ends (polardot_skid) add no clock to L: a word
+// passes each while its spare is empty.  in_ready_o is a register (the
+// input skid's spare is empty) and out_ready_i reaches only the output
+// skid's spare: the stage-enable chain between them runs from register to
+// register.  Under stalls the spares hold two more words (one at each end)
+// than the stages do.  No valid waits for a ready.
 // While rst_ni is low, in_ready_o and out_valid_o are low: a word offered
 // during reset is not taken and no result is offered.
 //
@@ -107,6 +111,26 @@ module polardot_shell #(
 
   localparam integer CW = COS_W + 1;  // one cosine: COS_W+1 bits signed, x 2^-COS_W
 
+  // ------------------------------------------------------------ input side
+  // The input word reaches held_q through a skid buffer (polardot_skid), so
+  // that in_ready_o is a register (its spare is empty) and not the end of
+  // the stage-enable chain.
+  wire                  in_valid;  // a word for held_q: the skid's spare, or in_data_i
+  wire [      IN_W-1:0] in_data;
+  wire                  in_take;  // held_q takes it on this edge (with in_valid)
+  polardot_skid #(
+      .WIDTH(IN_W)
+  ) u_skid (
+      .clk_i  (clk_i),
+      .rst_ni (rst_ni),
+      .valid_i(in_valid_i),
+      .ready_o(in_ready_o),
+      .data_i (in_data_i),
+      .valid_o(in_valid),
+      .ready_i(in_take),
+      .data_o (in_data)
+  );
+
   reg  [      IN_W-1:0] held_q;  // the input angles (RG1..RG4 of Fig. 2)
   reg  [LOOKUPS*CW-1:0] cos_q;  // the cosines (RG5..RG7 of Fig. 2)
   wire                  cos_valid;  // cos_q holds a complete set
@@ -123,18 +147,18 @@ module polardot_shell #(
       wire en3 = !valid_q[3] || take;  // cos_q
       wire en2 = !valid_q[2] || en3;  // PROM1 copies
       wire en1 = !valid_q[1] || en2;  // held_q
-      assign in_ready_o = rst_ni && en1;  // low in reset: nothing is taken then
-      assign cos_valid  = valid_q[3];
+      assign in_take   = en1;
+      assign cos_valid = valid_q[3];
 
       always @(posedge clk_i or negedge rst_ni) begin
         if (!rst_ni) begin
           valid_q <= 3'b000;
           held_q  <= {IN_W{1'b0}};
         end else begin
-          if (en1) valid_q[1] <= in_valid_i;
+          if (en1) valid_q[1] <= in_valid;
           if (en2) valid_q[2] <= valid_q[1];
           if (en3) valid_q[3] <= valid_q[2];
-          if (en1 && in_valid_i) held_q <= in_data_i;
+          if (en1 && in_valid) held_q <= in_data;
         end
       end
 
@@ -171,8 +195,8 @@ module polardot_shell #(
       wire           adv = !(set_valid_q && !take);  // freeze while a set waits
       wire           issue = busy_q && adv;
       wire           last_issue = issue && (phase_q == last);
-      assign in_ready_o = rst_ni && (!busy_q || last_issue);  // low in reset
-      assign cos_valid  = set_valid_q;
+      assign in_take   = !busy_q || last_issue;
+      assign cos_valid = set_valid_q;
 
       reg [ANGLE_W-1:0] mx1;  // ANGLE_W bits: the angle read now
       always @(*) begin : p_mx1
@@ -214,9 +238,9 @@ module polardot_shell #(
             if (issue) phase_q <= (phase_q == last) ? {PH_W{1'b0}} : phase_q + 1'b1;
           end
           if (last_issue) busy_q <= 1'b0;
-          if (in_valid_i && in_ready_o) begin
+          if (in_valid && in_take) begin
             busy_q <= 1'b1;
-            held_q <= in_data_i;
+            held_q <= in_data;
           end
         end
       end

@@ -75,7 +75,7 @@ EQUIVALENT = os.path.join(ROOT, "formal", "mutants_equivalent.json")
 
 # The files mutated, and the blocks that use each (what runs a mutant).
 CORE = ["polardot_cos.v", "polardot_combine.v", "polardot_mul.v", "polardot_pipereg.v"]
-SHELL = ["polardot_shell.v", "polardot_outstage.v"]
+SHELL = ["polardot_skid.v", "polardot_shell.v", "polardot_outstage.v"]
 FILES = {f: ["fig2", "pipe", "paper_fast"] for f in CORE}
 FILES.update({f: ["pipe", "paper_fast"] for f in SHELL})
 FILES["polardot_fig2.v"] = ["fig2"]

@@ -7,7 +7,9 @@
 namespace polardot {
 
 bool operator==(const StudyRegisters& a, const StudyRegisters& b) {
-    return a.held == b.held && a.valid1 == b.valid1 && a.valid2 == b.valid2 &&
+    return a.in_spare_valid == b.in_spare_valid && a.in_spare == b.in_spare &&
+           a.out_spare_valid == b.out_spare_valid && a.out_spare == b.out_spare &&
+           a.held == b.held && a.valid1 == b.valid1 && a.valid2 == b.valid2 &&
            a.valid3 == b.valid3 && a.busy == b.busy && a.phase == b.phase &&
            a.rd_valid == b.rd_valid && a.rd_idx == b.rd_idx && a.set_valid == b.set_valid &&
            a.cos == b.cos && a.stage_valid == b.stage_valid && a.out_valid == b.out_valid &&
@@ -16,11 +18,13 @@ bool operator==(const StudyRegisters& a, const StudyRegisters& b) {
 
 std::string describe(const StudyRegisters& r) {
     std::ostringstream s;
-    s << "held " << std::hex << r.held << std::dec << " valid " << r.valid1 << r.valid2 << r.valid3
+    s << "in spare " << r.in_spare_valid << "/" << std::hex << r.in_spare << " held " << r.held
+      << std::dec << " valid " << r.valid1 << r.valid2 << r.valid3
       << " busy " << r.busy << " phase " << r.phase << " rd " << r.rd_valid << "/" << r.rd_idx
       << " set " << r.set_valid << " cos";
     for (std::int32_t c : r.cos) s << " " << c;
-    s << " stages " << r.stage_valid << " out " << r.out_valid << " dot " << r.dot;
+    s << " stages " << r.stage_valid << " out " << r.out_valid << " dot " << r.dot << " out spare "
+      << r.out_spare_valid << "/" << r.out_spare;
     return s.str();
 }
 
@@ -53,8 +57,8 @@ bool stage_en(std::uint32_t valid, int stages, int j, bool en_out) {
 }
 }  // namespace
 
-bool StudyCycleModel::take(bool out_ready) const {
-    const bool en_out = !regs_.out_valid || out_ready;
+bool StudyCycleModel::take() const {
+    const bool en_out = !regs_.out_valid || !regs_.out_spare_valid;  // the output skid's ready
     return stages_ == 0 ? en_out : stage_en(regs_.stage_valid, stages_, 1, en_out);
 }
 
@@ -68,9 +72,12 @@ FormulaModel::Lookups StudyCycleModel::addresses(std::uint64_t held) const {
     return formula_.lookup_angles(v);
 }
 
-bool StudyCycleModel::in_ready(bool out_ready, bool rst_n) const {
-    if (!rst_n) return false;
-    const bool tk = take(out_ready);
+bool StudyCycleModel::in_ready(bool /*out_ready*/, bool rst_n) const {
+    return rst_n && !regs_.in_spare_valid;
+}
+
+bool StudyCycleModel::in_take() const {
+    const bool tk = take();
     if (!one_prom_) {
         const bool en3 = !regs_.valid3 || tk;
         const bool en2 = !regs_.valid2 || en3;
@@ -89,13 +96,24 @@ void StudyCycleModel::step(const BlockInputs& in) {
     }
     const StudyRegisters q = regs_;
     const CosTable& table = formula_.table();
-    const bool tk = take(in.out_ready);
-    const bool ready = in_ready(in.out_ready);
+    const bool tk = take();
+    const bool held_takes = in_take();
     const bool cos_valid = one_prom_ ? q.set_valid : q.valid3;
     const std::uint32_t w = static_cast<std::uint32_t>(formula_.widths().angle_w);
-    const std::uint64_t word = (std::uint64_t{in.vector.alpha_n} << (3 * w)) |
+    const std::uint64_t pins = (std::uint64_t{in.vector.alpha_n} << (3 * w)) |
                                (std::uint64_t{in.vector.beta_n} << (2 * w)) |
                                (std::uint64_t{in.vector.alpha_l} << w) | in.vector.beta_l;
+
+    // ---------------------------------------------------------- input skid
+    // held_q sees the spare while it is full, else the pins.
+    const bool word_valid = q.in_spare_valid || in.in_valid;
+    const std::uint64_t word = q.in_spare_valid ? q.in_spare : pins;
+    if (q.in_spare_valid) {
+        if (held_takes) regs_.in_spare_valid = false;
+    } else if (in.in_valid && !held_takes) {
+        regs_.in_spare_valid = true;
+        regs_.in_spare = pins;
+    }
 
     // ---------------------------------------------------------- lookups
     const std::array<std::int32_t, 5> prom = prom_;  // before this edge
@@ -103,10 +121,10 @@ void StudyCycleModel::step(const BlockInputs& in) {
         const bool en3 = !q.valid3 || tk;
         const bool en2 = !q.valid2 || en3;
         const bool en1 = !q.valid1 || en2;
-        if (en1) regs_.valid1 = in.in_valid;
+        if (en1) regs_.valid1 = word_valid;
         if (en2) regs_.valid2 = q.valid1;
         if (en3) regs_.valid3 = q.valid2;
-        if (en1 && in.in_valid) regs_.held = word;
+        if (en1 && word_valid) regs_.held = word;
         if (en2) {
             const FormulaModel::Lookups addr = addresses(q.held);
             for (int k = 0; k < lookups_; ++k) prom_[k] = table.cos(addr[k]);
@@ -126,14 +144,14 @@ void StudyCycleModel::step(const BlockInputs& in) {
             prom_[0] = table.cos(addresses(q.held)[q.phase]);
         }
         if (last_issue) regs_.busy = false;
-        if (in.in_valid && ready) {
+        if (word_valid && held_takes) {
             regs_.busy = true;
             regs_.held = word;
         }
     }
 
     // ---------------------------------------------------------- arithmetic and output
-    const bool en_out = !q.out_valid || in.out_ready;
+    const bool en_out = !q.out_valid || !q.out_spare_valid;  // the output skid's ready
     const std::int32_t result_now = formula_.combine(q.cos.data());
     const bool last_valid = stages_ == 0 ? cos_valid : ((q.stage_valid >> (stages_ - 1)) & 1U) != 0;
     const std::int32_t last_dot = stages_ == 0 ? result_now : stage_dot_[stages_ - 1];
@@ -147,6 +165,13 @@ void StudyCycleModel::step(const BlockInputs& in) {
     if (en_out) {
         regs_.out_valid = last_valid;
         if (last_valid) regs_.dot = last_dot;
+    }
+    // ---------------------------------------------------------- output skid
+    if (q.out_spare_valid) {
+        if (in.out_ready) regs_.out_spare_valid = false;
+    } else if (q.out_valid && !in.out_ready) {
+        regs_.out_spare_valid = true;
+        regs_.out_spare = q.dot;
     }
 }
 

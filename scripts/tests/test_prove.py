@@ -13,6 +13,7 @@ import pytest
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, os.path.join(ROOT, "formal"))
 import prove  # noqa: E402
+import structure  # noqa: E402  (formal/structure.py)
 
 with open(prove.HARNESS, encoding="utf-8") as f:
     HARNESS = f.read()
@@ -29,8 +30,7 @@ def test_every_property_is_asserted_and_covered_in_the_harness():
 
 def test_every_property_has_a_mutant_it_must_reject():
     rejected = {p for m in prove.load_mutants() for p in m["rejected_by"]}
-    structure = {"reduction", "control"}  # formal/structure.py's checks
-    assert rejected == set(prove.PROPERTIES) | structure
+    assert rejected == set(prove.PROPERTIES) | set(structure.CHECKS)
     for m in prove.load_mutants():
         assert set(m["designs"]) <= set(prove.DESIGNS), m["name"]
 

@@ -25,9 +25,9 @@
 #include "polardot/widths.hpp"
 #include "harness/verilated_bits.hpp"
 
-// The shell's registers: held_q and cos_q (u_shell), the read side of the
+// The shell's registers: its input skid's spare, held_q and cos_q (u_shell), the read side of the
 // mode built (g_copies or g_one), and the output side (u_shell.u_out,
-// polardot_outstage) with its stage valid bits when Stages > 0.
+// polardot_outstage) with its stage valid bits when Stages > 0 and its skid's spare.
 #define POLARDOT_SHELL_PROBE(NAME, PATH)                                                      \
     template <int Lookups, bool OneProm, int Stages>                                          \
     struct NAME {                                                                             \
@@ -37,6 +37,8 @@
             using ::polardot::sim::sign_extend;                                               \
             using ::polardot::sim::verilated_bits;                                            \
             Registers g;                                                                      \
+            g.in_spare_valid = r.PATH##u_shell__DOT__u_skid__DOT__spare_valid_q != 0;         \
+            g.in_spare = r.PATH##u_shell__DOT__u_skid__DOT__spare_q;                          \
             g.held = r.PATH##u_shell__DOT__held_q;                                            \
             const int cw = w.cos_w + 1;                                                       \
             for (int k = 0; k < Lookups; ++k) {                                               \
@@ -60,6 +62,10 @@
             }                                                                                 \
             g.out_valid = r.PATH##u_shell__DOT__u_out__DOT__out_valid_q != 0;                 \
             g.dot = sign_extend(r.PATH##u_shell__DOT__u_out__DOT__dot_q, w.cos_w + 2);        \
+            g.out_spare_valid =                                                               \
+                r.PATH##u_shell__DOT__u_out__DOT__u_skid__DOT__spare_valid_q != 0;            \
+            g.out_spare = sign_extend(r.PATH##u_shell__DOT__u_out__DOT__u_skid__DOT__spare_q, \
+                                      w.cos_w + 2);                                           \
             return g;                                                                         \
         }                                                                                     \
     };

@@ -3,7 +3,8 @@
 // (either mode, with its output side rtl/polardot_outstage.v and STAGES
 // arithmetic stages): the cost study's polar blocks (polardot_polar at each
 // FORMULA, polardot_paper_fast) and the pipelined block polardot_pipe.  The
-// shell's registers, one call per rising edge.  The formula enters through
+// shell's registers, the spares of its two skid buffers
+// (rtl/polardot_skid.v) among them, one call per rising edge.  The formula enters through
 // FormulaModel::lookup_angles() and FormulaModel::combine().
 #pragma once
 
@@ -19,6 +20,10 @@
 namespace polardot {
 
 struct StudyRegisters {
+    // The input skid buffer (u_shell.u_skid): a word taken while held_q
+    // could not take it.
+    bool in_spare_valid = false;
+    std::uint64_t in_spare = 0;
     std::uint64_t held = 0;  // {aN, bN, aL, bL} (RG1..RG4), ANGLE_W bits each, aN on top
     // ONE_PROM = 0: valid bits of held_q, the PROM reads and cos_q.
     bool valid1 = false, valid2 = false, valid3 = false;
@@ -32,6 +37,10 @@ struct StudyRegisters {
     std::uint32_t stage_valid = 0;      // bit j-1: arithmetic stage j
     bool out_valid = false;
     std::int32_t dot = 0;
+    // The output skid buffer (u_shell.u_out.u_skid): a result dot_q handed
+    // on while the port stalled; the port shows it first.
+    bool out_spare_valid = false;
+    std::int32_t out_spare = 0;
 };
 bool operator==(const StudyRegisters& a, const StudyRegisters& b);
 std::string describe(const StudyRegisters& r);
@@ -44,7 +53,10 @@ public:
     // the golden model's widths (its own formula model, made here).
     explicit StudyCycleModel(const GoldenModel& golden);
 
-    // Low while rst_n is low: a vector offered during reset is not taken.
+    // in_ready_o: the input skid's spare is empty; low while rst_n is low (a
+    // vector offered during reset is not taken).  out_ready does not reach
+    // it (the skid buffers cut that path); the parameter keeps the
+    // interface of Fig2CycleModel::in_ready.
     bool in_ready(bool out_ready, bool rst_n = true) const;
     const StudyRegisters& registers() const { return regs_; }
     void step(const BlockInputs& in);
@@ -55,7 +67,8 @@ public:
     int clocks_per_result() const { return one_prom_ ? lookups_ : 1; }
 
 private:
-    bool take(bool out_ready) const;  // the arithmetic takes cos_q this edge
+    bool take() const;     // the arithmetic takes cos_q this edge
+    bool in_take() const;  // held_q (or the read sequencer) takes a word this edge
     FormulaModel::Lookups addresses(std::uint64_t held) const;  // angle codes of the lookups
 
     std::shared_ptr<const FormulaModel> own_formula_;  // the pipe's, when made here
