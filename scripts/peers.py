@@ -35,6 +35,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SOURCE = os.path.join(ROOT, "sim", "peers", "peer_bench.cpp")
 OPT = "-O2"
 CXXFLAGS = [OPT, "-std=c++17"]
+WARNINGS = ["-Wall", "-Wextra", "-Werror"]  # for peer_bench.cpp (make tidy skips it)
 VERILATOR_ARGS = ["-O3", "--x-assign", "fast"]  # the project's (sim/bench/CMakeLists.txt)
 BLOCK = "pipe"
 
@@ -105,6 +106,13 @@ def build_verilator(name, work, root=None):
          "-Mdir", mdir, "-o", "polardot-peer-bench"], env=env,
         log=os.path.join(work, name + ".log"))
     version = run([exe, "--version"], env=env).strip()
+    # peer_bench.cpp itself, warnings as errors (the generated code and the
+    # runtime are system headers here).
+    vroot = root or run([exe, "--getenv", "VERILATOR_ROOT"], env=env).strip()
+    run(["c++", "-fsyntax-only", "-std=c++17"] + WARNINGS +
+        ["-isystem", mdir, "-isystem", os.path.join(vroot, "include"),
+         "-isystem", os.path.join(vroot, "include", "vltstd"), SOURCE], env=env,
+        log=os.path.join(work, name + "-warnings.log"))
     return os.path.join(mdir, "polardot-peer-bench"), version
 
 
