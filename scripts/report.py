@@ -245,6 +245,17 @@ def md_table(header, rows):
 
 
 # ------------------------------------------------------------ the run
+def run_minutes(versions, now):
+    """Minutes from synth/cost.sh's start (the "date:" line of its
+    versions.txt) to this page, or None when that line is missing."""
+    m = re.search(r"^date: (\S+)Z$", versions or "", re.M)
+    if not m:
+        return None
+    start = datetime.datetime.strptime(m.group(1), "%Y-%m-%dT%H:%M:%S").replace(
+        tzinfo=datetime.timezone.utc)
+    return round((now - start).total_seconds() / 60, 1)
+
+
 def collect(args):
     """Runs the tools; the report's data (what --json keeps)."""
     fl = formulas(args.build)
@@ -252,8 +263,10 @@ def collect(args):
     cost, versions = read_cost(args.cost)
     grid = fast_sweep(args.sweep) if args.sweep else None
     spread = seed_spread(args.cost, "paper_fast", args.seeds)
+    now = datetime.datetime.now(datetime.timezone.utc)
     return {
-        "date": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
+        "date": now.strftime("%Y-%m-%d %H:%M UTC"),
+        "minutes": run_minutes(versions, now),
         "quick": bool(args.quick), "versions": versions or run(["yosys", "-V"]).strip(),
         "formulas": fl, "accuracy": acc, "n_random": n_random,
         "operations": rtl_operations(fl), "mult_vs_add": multiplier_vs_adder(),

@@ -211,3 +211,10 @@ def test_a_malformed_accuracy_document_fails_the_report(monkeypatch, tmp_path):
 
 if __name__ == "__main__":
     sys.exit(pytest.main([__file__]))
+
+
+def test_the_run_time_is_from_cost_sh_start_to_the_page():
+    import datetime
+    now = datetime.datetime(2026, 12, 15, 3, 41, 15, tzinfo=datetime.timezone.utc)
+    assert report.run_minutes("date: 2026-12-15T03:34:45Z\nyosys: Yosys 0.23", now) == 6.5
+    assert report.run_minutes("yosys: Yosys 0.23", now) is None
