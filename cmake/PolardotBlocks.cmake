@@ -150,7 +150,11 @@ function(polardot_verilate_block target block widths prefix)
     OPT_SLOW ${POLARDOT_VERILATED_SAN_WAIVER} ${arg_OPT_ALL}
     OPT_GLOBAL ${arg_OPT_ALL}
     ${options}
-    VERILATOR_ARGS ${vargs} --timescale 1ns/1ns ${gargs})
+    # --comp-limit-members: a root class of more than 64 members (the
+    # study blocks with the skid buffers) would otherwise be split into
+    # anonymous structs, which the tests that read its registers reject
+    # under -Wpedantic.  (4096 made Verilator 5.006 crash on polardot_cart.)
+    VERILATOR_ARGS ${vargs} --timescale 1ns/1ns --comp-limit-members 256 ${gargs})
 endfunction()
 
 # A library of Verilated models with Verilator's headers as system headers
