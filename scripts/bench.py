@@ -359,6 +359,13 @@ def rtl_commit():
     return head + (" with uncommitted edits in rtl/" if git("status", "--porcelain", "rtl") else "")
 
 
+def resumed(summary):
+    """A run that more than one process made (resumed, or merged from
+    shards): its units took more thread time than the last process had."""
+    wall, threads = summary.get("wall_seconds") or 0.0, summary.get("threads") or 0
+    return summary.get("thread_seconds", 0.0) > 1.1 * wall * threads
+
+
 def record_verify(summary_dir):
     """After make verify-exhaustive: keep its result with the machine it ran on."""
     with open(os.path.join(summary_dir, "summary.json")) as f:
@@ -368,6 +375,10 @@ def record_verify(summary_dir):
                  % summary_dir)
     s["date"] = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
     s["rtl_commit"] = rtl_commit()
+    if resumed(s):
+        # wall_seconds is the last process's alone: not the run's time.
+        s["resumed"] = True
+        s["last_wall_seconds"] = s.pop("wall_seconds")
     s["machine"] = machine()
     s["tools"] = tools()
     path = verify_record_path(s.get("design", "pipe"))

@@ -345,3 +345,17 @@ def test_a_run_before_the_side_by_side_still_renders():
     d = data()
     del d["peers"]
     assert "Not measured in this run" in bench.render_page(d)
+
+
+def test_a_resumed_exhaustive_run_is_not_timed_by_its_last_process(tmp_path, monkeypatch):
+    summary = {"design": "fig2", "passed": True, "threads": 2, "wall_seconds": 3600.0,
+               "thread_seconds": 13000.0, "vectors": 1}
+    (tmp_path / "summary.json").write_text(json.dumps(summary))
+    written = {}
+    monkeypatch.setattr(bench, "write_atomic", lambda path, text: written.update({path: text}))
+    monkeypatch.setattr(bench, "machine", lambda: {})
+    monkeypatch.setattr(bench, "tools", lambda: {})
+    bench.record_verify(str(tmp_path))
+    rec = json.loads(next(iter(written.values())))
+    assert rec["resumed"] and "wall_seconds" not in rec and rec["last_wall_seconds"] == 3600.0
+    assert bench.resumed({"threads": 2, "wall_seconds": 3600.0, "thread_seconds": 7100.0}) is False
