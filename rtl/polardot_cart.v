@@ -9,7 +9,10 @@
 //
 // Latency 2: a vector taken in clock 0 is on dot_o from clock 2.  Same
 // handshakes and reset as the other blocks; the output side is the shared
-// polardot_outstage.
+// polardot_outstage, whose skid buffer keeps out_ready_i away from
+// in_ready_o: in_ready_o is one gate of three registers (valid_q,
+// out_valid_q and the skid's spare flag).  There is no stage chain here, so
+// the input has no skid buffer of its own.
 //
 // Parameters
 //   COS_W   component fraction bits: a component c means c / 2^COS_W
