@@ -634,6 +634,7 @@ PEER_ADOPTION = {
 def page_context(data):
     f = data["figures"]
     rows, best = variant_rows(data["variants"])
+    peers_rows, peers_verdict = peer_rows(data)
     ic = data["icarus"]
     manifest = blocks.load()
     ctx = dict(helpers())
@@ -646,7 +647,7 @@ def page_context(data):
         "variant_rows": rows, "best": best, "options_note": options_note(data["variants"]),
         "targets": targets(data), "phrases": phrases(data),
         "peers": data.get("peers"),
-        "peer_rows": peer_rows(data)[0], "peer_verdict": peer_rows(data)[1],
+        "peer_rows": peers_rows, "peer_verdict": peers_verdict,
         "verify_runs": verify_records(data),
         "pipe_file": "rtl/" + manifest["blocks"][PIPE_BLOCK]["files"][-1],
         "all_inputs": 1 << 36,
