@@ -65,7 +65,9 @@ build: configure
 test: build
 	cd $(BUILD) && ctest -j $(JOBS) --output-on-failure -LE long
 
-# The tests labelled long (CMakeLists.txt): clang-tidy on every C++ file.
+# The tests labelled long (CMakeLists.txt): clang-tidy on every C++ file,
+# and the cost study's second toolchain (the venv, then cost.sh --toolchain
+# pypi on paper_fast).
 tidy: build
 	cd $(BUILD) && ctest -j $(JOBS) --output-on-failure -L long
 
@@ -149,13 +151,17 @@ render: build
 	python3 scripts/docs.py write --build $(BUILD) --only render-summary --only render-caption
 
 # The cost study (docs/hardware.md): synth/cost.sh on every block with place
-# and route, then the accuracy sweeps, the operation counts and the chart;
-# the run's data in docs/hardware.json (report.py --render-from rewrites the
-# page from it).
-report: build
+# and route, with Debian's toolchain and again with PyPI's (the venv), then
+# the accuracy sweeps, the operation counts, paper_fast over ten nextpnr
+# seeds per toolchain and device, and the chart; the run's data in
+# docs/hardware.json (report.py --render-from rewrites the page from it).
+report: build venv
 	bash synth/cost.sh --out $(BUILD)/cost --jobs $(JOBS)
+	bash synth/cost.sh --toolchain pypi --out $(BUILD)/cost-pypi --jobs $(JOBS)
 	bash synth/cost.sh --sweep --out $(BUILD)/cost-sweep --jobs $(JOBS)
-	python3 scripts/report.py --build $(BUILD) --cost $(BUILD)/cost --sweep $(BUILD)/cost-sweep \
+	bash synth/dsp-bug-repro.sh --out $(BUILD)/dsp-bug-repro >$(BUILD)/dsp-bug-repro.json
+	python3 scripts/report.py --build $(BUILD) --cost $(BUILD)/cost --cost-pypi $(BUILD)/cost-pypi \
+	  --sweep $(BUILD)/cost-sweep --dsp-bug-repro $(BUILD)/dsp-bug-repro.json --jobs $(JOBS) \
 	  --out docs/hardware.md --png docs/hardware.png --json docs/hardware.json
 	python3 scripts/docs.py write --build $(BUILD) --only cost-summary
 

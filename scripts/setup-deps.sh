@@ -7,7 +7,7 @@ set -euo pipefail
 # fills the pages' templates (scripts/templates/, make bench, make report); xvfb and
 # imagemagick (its `import`) are what make wave-png needs besides gtkwave
 # (scripts/wave-screenshot.sh).
-packages=(g++ make cmake python3 verilator catch2 libcli11-dev libsystemc-dev libpng-dev yosys nextpnr-ice40 gnuplot-nox gtkwave iverilog clang clang-tidy libclang-rt-14-dev python3-pytest python3-jinja2 xvfb imagemagick parallel ccache python3-venv yosys-dev)
+packages=(g++ make cmake python3 verilator catch2 libcli11-dev libsystemc-dev libpng-dev yosys nextpnr-ice40 gnuplot-nox gtkwave iverilog clang clang-tidy libclang-rt-14-dev python3-pytest python3-jinja2 xvfb imagemagick parallel ccache python3-venv yosys-dev fpga-icestorm fpga-icestorm-chipdb)
 missing=()
 for p in "${packages[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then

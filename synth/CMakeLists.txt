@@ -18,3 +18,21 @@ add_test(NAME report.quick_three_blocks
                  --out ${report_dir}/hardware.md --png ${report_dir}/hardware.png
                  --against ${PROJECT_SOURCE_DIR}/docs/hardware.md)
 set_tests_properties(report.quick_three_blocks PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED quick_cost)
+
+# scripts/dsp_timing.py on a design whose critical path runs through a
+# combinational SB_MAC16: nextpnr and plain icetime miss it, the tool finds it.
+add_test(NAME report.dsp_timing_probe
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dsp-timing-probe.sh --out ${PROJECT_BINARY_DIR}/dsp-timing-probe)
+set_tests_properties(report.dsp_timing_probe PROPERTIES TIMEOUT 300)
+
+# The second toolchain (make report's synth/cost.sh --toolchain pypi) on one
+# block, placed and routed: the venv from requirements.txt, then Yosys 0.70
+# and nextpnr-ice40 0.11 under WASI.  Labelled long (make tidy, CI after
+# make test): the venv and the first run of the WASI Yosys take minutes.
+add_test(NAME report.pypi_venv COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/setup-venv.sh)
+set_tests_properties(report.pypi_venv PROPERTIES TIMEOUT 900 LABELS long FIXTURES_SETUP pypi_venv)
+add_test(NAME report.pypi_toolchain_paper_fast
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cost.sh --toolchain pypi --only paper_fast
+                 --out ${report_dir}/cost-pypi)
+set_tests_properties(report.pypi_toolchain_paper_fast PROPERTIES TIMEOUT 900 LABELS long
+                     FIXTURES_REQUIRED pypi_venv)

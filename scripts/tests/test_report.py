@@ -173,12 +173,12 @@ def test_accuracy_words_follow_the_sweeps():
 
 
 def test_the_up5k_figure_is_the_range_of_the_table():
-    assert "the polar blocks' UP5K figure (40 to 43 MHz)" in committed()
+    assert "the polar blocks' nextpnr figure (40 to 43 MHz)" in committed()
     d = saved()
     for r in d["cost"]:
         if r["config"] != "cart":
             r["fmax_up5k_mhz"] = "42.10"
-    assert "the polar blocks' UP5K figure (about 42 MHz)" in report.render_report(d)
+    assert "the polar blocks' nextpnr figure (about 42 MHz)" in report.render_report(d)
 
 
 def fake_accuracy(monkeypatch, name):
