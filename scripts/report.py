@@ -1005,7 +1005,24 @@ def readme_summary(by, acc, toolchains=None):
         tie=abs(lut["pts_pipe"] - lut["paper_pipe"]) / lut["paper_pipe"] * 100,
         fewer_or_more="fewer" if lut["pts_pipe"] < lut["paper_pipe"] else "more",
         same_bits="which gives the same bits" if same else "whose bits differ in this run",
-        up={c: num(by[c]["up5k_lut4"]) for c in ("cart", "paper_pipe")}, pypi=pypi)
+        up={c: num(by[c]["up5k_lut4"]) for c in ("cart", "paper_pipe")}, pypi=pypi,
+        verdict=summary_verdict(by, lut))
+
+
+def summary_verdict(by, lut):
+    """(7) against (2) and (3), (5) and (1), from the figures: the README's
+    one-line verdict."""
+    p = lut["paper_pipe"]
+    old = ("wins against (2) and (3)" if p < lut["kim_pipe"] and p < lut["ikedo_pipe"] else
+           "does not beat both (2) and (3)")
+    d = (lut["pts_pipe"] - p) / p
+    pts = ("ties with (5)" if abs(d) < 0.05 else "wins against (5)" if d > 0 else "loses to (5)")
+    up = {c: num(by[c]["up5k_lut4"]) for c in ("cart", "paper_pipe")}
+    ram = {c: num(by[c]["up5k_ram40"]) for c in ("cart", "paper_pipe")}
+    cart = ("loses to the Cartesian form (1) where DSP blocks carry its multipliers (UP5K)"
+            if up["cart"] < up["paper_pipe"] and ram["cart"] <= ram["paper_pipe"] else
+            "keeps its lead over the Cartesian form (1) even where DSP blocks carry its multipliers")
+    return "So, by these figures, (7) %s, %s, and %s." % (old, pts, cart)
 
 
 def manifest_formulas():

@@ -218,3 +218,39 @@ def test_the_run_time_is_from_cost_sh_start_to_the_page():
     now = datetime.datetime(2026, 12, 15, 3, 41, 15, tzinfo=datetime.timezone.utc)
     assert report.run_minutes("date: 2026-12-15T03:34:45Z\nyosys: Yosys 0.23", now) == 6.5
     assert report.run_minutes("yosys: Yosys 0.23", now) is None
+
+
+def test_the_readme_verdict_follows_the_figures():
+    by, acc = report.parse_report(committed())
+    lut = lambda b: {c: float(b[c]["hx8k_lut4"]) for c, _ in report.README_ROWS}  # noqa: E731
+    assert "(7) wins against (2) and (3)" in report.summary_verdict(by, lut(by))
+    by["pts_pipe"] = dict(by["pts_pipe"], hx8k_lut4=str(float(by["paper_pipe"]["hx8k_lut4"]) * 1.02))
+    assert "ties with (5)" in report.summary_verdict(by, lut(by))
+    by["kim_pipe"] = dict(by["kim_pipe"], hx8k_lut4="10")
+    assert "does not beat both (2) and (3)" in report.summary_verdict(by, lut(by))
+    by["cart"] = dict(by["cart"], up5k_lut4="9999")
+    assert "keeps its lead over the Cartesian form" in report.summary_verdict(by, lut(by))
+
+
+def test_the_toolchain_words_follow_both_runs():
+    d = saved()
+    assert d.get("cost_pypi"), "docs/hardware.json has no PyPI run"
+    assert "holds under both" in report.toolchain_words(d)
+    for r in d["cost_pypi"]:
+        if r["config"] == "paper_pipe":
+            r["hx8k_lut4"] = "5000"
+    words = report.toolchain_words(d)
+    assert "holds with Debian's tools only" in words and "with PyPI's" in words
+    for r in d["cost_pypi"]:
+        if r["config"] == "pipe":
+            r["notes"] = "up5k:ice40_dsp-bug,keep-mul-out"
+    assert "failed for no block with Debian's tools and pipe with PyPI's" in report.toolchain_words(d)
+
+
+def test_the_goal_words_name_what_missed():
+    d = saved()
+    assert "**The Fmax goal is not met**" in report.goal_words(d)
+    for devs in d["seed_spreads"].values():
+        for s in devs.values():
+            s["at_goal"] = s["seeds"]
+    assert report.goal_words(d).startswith("**The Fmax goal is met**")
