@@ -8,7 +8,7 @@ PROM    := $(BUILD)/polardot-prom
 SEED    ?= 1
 RANDOM_VECTORS ?= 100000
 
-.PHONY: help deps venv configure build test tidy test-sanitize fuzz formal mutate soak sim sim-sc wave wave-fst wave-png prom lint synth report render bench verify-exhaustive docs docs-check clean
+.PHONY: help deps venv configure build test tidy test-sanitize fuzz formal mutate narrow soak sim sim-sc wave wave-fst wave-png prom lint synth report render bench verify-exhaustive docs docs-check clean
 
 help:
 	@echo "polardot make targets:"
@@ -32,7 +32,9 @@ help:
 	@echo "  make render  the README's picture: a 512x512 bump-mapped torus through the RTL,"
 	@echo "               its double-precision reference and error map -> docs/render*.png"
 	@echo "  make report  the cost study: every formula's block synthesized, placed and routed"
-	@echo "               (HX8K, UP5K), accuracy, chart -> docs/hardware.md (about 4 min after the build)"
+	@echo "               (HX8K, UP5K) with Debian's and PyPI's toolchains, accuracy, seeds, chart"
+	@echo "               -> docs/hardware.md (about 14 min after the build)"
+	@echo "  make narrow  the narrowest product of (2) and (3) within each error budget (docs/accuracy.md)"
 	@echo "  make venv    .venv/ with the PyPI tools requirements.txt pins (make bench uses it)"
 	@echo "  make bench   results per second: golden model, Verilated blocks bare and checked, VCD/FST,"
 	@echo "               SystemC, Icarus, 1-2 threads, Verilator option variants -> docs/performance.md"
@@ -187,6 +189,12 @@ verify-exhaustive: build
 	$(BUILD)/polardot-verify --design $(DESIGN) --out $(VERIFY_DIR) --shard $(SHARD) --threads $(JOBS)
 	@if [ "$(SHARD)" = "1/1" ]; then python3 scripts/bench.py --record-verify $(VERIFY_DIR) && \
 	  python3 scripts/docs.py write --build $(BUILD) --only verify-summary; fi
+
+# The narrowest product of (2) and (3) within each error budget
+# (docs/accuracy.md, "Narrower products"): docs/narrowing.json and its table.
+narrow: build
+	python3 scripts/narrow.py --build $(BUILD) --json docs/narrowing.json >/dev/null
+	python3 scripts/docs.py write --build $(BUILD) --only narrow-table
 
 # Generated blocks (scripts/docs.py): the synthesis table needs make synth's
 # output; the cost and bench summaries come from docs/hardware.md and

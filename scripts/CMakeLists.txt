@@ -7,7 +7,7 @@
 # deterministic figures (cell counts, accuracies, clocks per result).
 # `make docs` rewrites them.  The synth block reads the synth test's output.
 foreach(block IN ITEMS synth-table sim-summary accuracy-table cost-summary bench-summary
-                       render-summary render-caption verify-summary mutation-table)
+                       render-summary render-caption verify-summary mutation-table narrow-table)
   string(REPLACE "-" "_" tname ${block})
   add_test(NAME docs.${tname}
            COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs.py check --fast --only ${block}
@@ -37,3 +37,10 @@ set_tests_properties(fuzz.smoke_15s_per_target PROPERTIES TIMEOUT 600)
 add_test(NAME lint.clang_tidy
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/clang-tidy.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(lint.clang_tidy PROPERTIES TIMEOUT 1500 LABELS long)
+
+# docs/narrowing.json is what the current models give: the search of the
+# narrower products of (2) and (3) run again (about 20 s).
+add_test(NAME docs.narrowing_record
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/narrow.py --build ${PROJECT_BINARY_DIR}
+                 --check ${PROJECT_SOURCE_DIR}/docs/narrowing.json)
+set_tests_properties(docs.narrowing_record PROPERTIES TIMEOUT 300)

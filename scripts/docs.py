@@ -68,6 +68,7 @@ EXPECTED = {
     "verify-summary": ["README.md"],
     "render-caption": ["README.md"],
     "mutation-table": ["docs/verification.md"],
+    "narrow-table": ["docs/accuracy.md"],
 }
 
 # Rates and times: refreshed by `write`, masked by `check`.
@@ -81,6 +82,7 @@ VOLATILE = {
     "verify-summary": [],
     "render-caption": [],
     "mutation-table": [],
+    "narrow-table": [],
 }
 
 
@@ -339,6 +341,14 @@ def gen_mutation_table(ctx):
         return mutate.doc_text(json.load(f))
 
 
+def gen_narrow_table(ctx):
+    import narrow  # scripts/narrow.py: the search and its table
+    if not os.path.exists(narrow.RECORD):
+        raise NotMeasured("%s missing: make narrow writes it" % narrow.RECORD)
+    with open(narrow.RECORD) as f:
+        return narrow.doc_text(json.load(f))
+
+
 def gen_verify_summary(ctx):
     recs = verify_records()
     if not recs:
@@ -380,6 +390,7 @@ GENERATORS = {
     "render-caption": gen_render_caption,
     "bench-summary": gen_bench_summary,
     "mutation-table": gen_mutation_table,
+    "narrow-table": gen_narrow_table,
 }
 
 

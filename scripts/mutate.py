@@ -348,12 +348,22 @@ def level_formal(m, design, rtl, work):
     mm = prove.ASSERTED.search(out or "")
     if mm:
         return True, "counterexample in frame %s" % mm.group(2)
+    # The covers are searched as deep as prove.py searches them (make test's
+    # covers): the unmutated paper_fast needs 17 frames for cover_latency
+    # since the skid buffers.  Only a search that ran every frame kills; one
+    # cut short by its time limit says nothing (the mutant then survives
+    # this level, visibly).
+    frames = prove.SEARCH_FRAMES
     for cover in ("cover_bounded", "cover_latency"):
         job = dict(job, check=cover)
         aig = prove.build(job, os.path.join(work, cover))
-        rc, out = run(["yosys-abc", "-c", "read_aiger %s; fold; orpos; bmc3 -F 16 -T 30" % aig], 60)
-        if not prove.ASSERTED.search(out or ""):
-            return True, "%s not reached in 16 clocks" % cover
+        rc, out = run(["yosys-abc", "-c", "read_aiger %s; fold; orpos; bmc3 -F %d -T 60"
+                       % (aig, frames)], 90)
+        if prove.ASSERTED.search(out or ""):
+            continue
+        if rc == 0 and re.search(r"No output asserted in %d frames" % frames, out or ""):
+            return True, "%s not reached in %d clocks" % (cover, frames)
+        return False, "%s: bmc3 gave no answer in its time (not a kill)" % cover
     return False, "no counterexample in 20 clocks, covers reached"
 
 

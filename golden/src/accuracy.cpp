@@ -99,13 +99,14 @@ AccuracyResult sweep_random(const Widths& widths, std::uint64_t count, std::uint
 }
 
 AccuracyResult sweep_formula_random(Formula formula, const Widths& widths, std::uint64_t count,
-                                    std::uint64_t seed) {
-    return random_sweep(FormulaModel(formula, widths), widths, count, seed);
+                                    std::uint64_t seed, int product_keep) {
+    return random_sweep(FormulaModel(formula, widths, product_keep), widths, count, seed);
 }
 
-AccuracyResult sweep_formula_exhaustive(Formula formula, const Widths& widths, unsigned threads) {
+AccuracyResult sweep_formula_exhaustive(Formula formula, const Widths& widths, unsigned threads,
+                                        int product_keep) {
     const std::uint32_t n = widths.angle_codes();
-    const FormulaModel model(formula, widths);
+    const FormulaModel model(formula, widths, product_keep);
     if (formula != Formula::cartesian) {
         return over_alpha_n(widths, threads, model, [n](std::uint32_t an, Accumulator& acc) {
             for (std::uint32_t al = 0; al < n; ++al) {

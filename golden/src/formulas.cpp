@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "polardot/formulas.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "polardot/reference.hpp"
 
@@ -99,20 +101,39 @@ std::int32_t cartesian_dot(int cos_w, const CartesianVector& n, const CartesianV
     return round_shift(d, cos_w);
 }
 
+namespace {
+// cos aN cos aL (x 2^-2cos_w) at x 2^-frac: rounded half up to
+// frac = cos_w + keep, or exact (frac = 2 cos_w) for kExactProduct and keep = cos_w.
+struct Product {
+    std::int64_t value;
+    int frac;
+};
+Product narrowed_product(int cos_w, std::int32_t cos_n, std::int32_t cos_l, int keep) {
+    const std::int64_t exact = std::int64_t{cos_n} * cos_l;  // x 2^-2cos_w
+    if (keep >= cos_w) return {exact, 2 * cos_w};  // kExactProduct too
+    return {round_shift(exact, cos_w - keep), cos_w + keep};  // x 2^-(cos_w + keep)
+}
+}  // namespace
+
 std::int32_t kim_dot(int cos_w, std::int32_t cos_n, std::int32_t cos_l, std::int32_t sin_n,
-                     std::int32_t sin_l, std::int32_t c) {
+                     std::int32_t sin_l, std::int32_t c, int product_keep) {
     const std::int64_t mul_s = std::int64_t{sin_n} * sin_l;  // x 2^-2cos_w
-    const std::int64_t mul_c = std::int64_t{cos_n} * cos_l;  // x 2^-2cos_w
-    const std::int64_t mul_cc = mul_c * c;                   // x 2^-3cos_w
-    return round_shift(mul_s * (std::int64_t{1} << cos_w) + mul_cc, 2 * cos_w);
+    const Product mul_c = narrowed_product(cos_w, cos_n, cos_l, product_keep);  // x 2^-frac
+    const std::int64_t mul_cc = mul_c.value * c;  // x 2^-(mul_c.frac + cos_w)
+    // the sum at the finer of the two scales: 2 cos_w (MUL_S) or MUL_CC's
+    const int frac = std::max(2 * cos_w, mul_c.frac + cos_w);
+    const std::int64_t sum = mul_s * (std::int64_t{1} << (frac - 2 * cos_w)) +
+                             mul_cc * (std::int64_t{1} << (frac - mul_c.frac - cos_w));
+    return round_shift(sum, frac - cos_w);
 }
 
 std::int32_t ikedo_dot(int cos_w, std::int32_t g1, std::int32_t cos_n, std::int32_t cos_l,
-                       std::int32_t c) {
-    const std::int64_t mul_c = std::int64_t{cos_n} * cos_l;       // x 2^-2cos_w
+                       std::int32_t c, int product_keep) {
+    const Product mul_c = narrowed_product(cos_w, cos_n, cos_l, product_keep);  // x 2^-frac
     const std::int64_t sum_c = std::int64_t{c} - (1LL << cos_w);  // x 2^-cos_w
-    const std::int64_t mul_e = mul_c * sum_c;                     // x 2^-3cos_w
-    return round_shift(std::int64_t{g1} * (1LL << (2 * cos_w)) + mul_e, 2 * cos_w);
+    const std::int64_t mul_e = mul_c.value * sum_c;               // x 2^-(frac + cos_w)
+    const int frac = mul_c.frac + cos_w;                          // of the sum
+    return round_shift(std::int64_t{g1} * (1LL << (frac - cos_w)) + mul_e, frac - cos_w);
 }
 
 std::int32_t product_to_sum_dot(int cos_w, std::int32_t g1, std::int32_t g2, std::int32_t c) {
@@ -122,8 +143,17 @@ std::int32_t product_to_sum_dot(int cos_w, std::int32_t g1, std::int32_t g2, std
     return round_shift(sum_s * c + sum_f * (1LL << cos_w), cos_w + 1);
 }
 
-FormulaModel::FormulaModel(Formula formula, const Widths& widths)
-    : formula_(formula), table_(widths) {
+FormulaModel::FormulaModel(Formula formula, const Widths& widths, int product_keep)
+    : formula_(formula), product_keep_(product_keep), table_(widths) {
+    if (product_keep != kExactProduct &&
+        (!formula_has_product_keep(formula) || product_keep < 1 - widths.cos_w ||
+         product_keep > widths.cos_w)) {
+        throw std::invalid_argument(std::string("FormulaModel: product_keep ") +
+                                    std::to_string(product_keep) + " for formula " +
+                                    formula_name(formula) + " (" + std::to_string(1 - widths.cos_w) + ".." +
+                                    std::to_string(widths.cos_w) +
+                                    " for kim and ikedo only)");
+    }
     if (formula == Formula::cartesian) {
         cos_.resize(widths.angle_codes());
         sin_.resize(widths.angle_codes());
@@ -180,9 +210,9 @@ std::int32_t FormulaModel::combine(const std::int32_t* c) const {
     const int w = widths().cos_w;
     switch (formula_) {
         case Formula::kim:
-            return kim_dot(w, c[0], c[1], c[2], c[3], c[4]);
+            return kim_dot(w, c[0], c[1], c[2], c[3], c[4], product_keep_);
         case Formula::ikedo:
-            return ikedo_dot(w, c[0], c[1], c[2], c[3]);
+            return ikedo_dot(w, c[0], c[1], c[2], c[3], product_keep_);
         case Formula::product_to_sum:
             return product_to_sum_dot(w, c[1], c[0], c[2]);
         case Formula::paper:

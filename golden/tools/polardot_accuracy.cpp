@@ -27,14 +27,22 @@ struct Sweep {
     const char* mode;  // "exhaustive", "saturated", "random"
     polardot::AccuracyResult result;
     double seconds;
+    int product_keep;  // polardot::kExactProduct, or --product-keep
 };
+
+// The formula's name, with "/K" for a narrower product (--product-keep K).
+std::string name(const Sweep& s) {
+    std::string n = polardot::formula_name(s.formula);
+    if (s.product_keep != polardot::kExactProduct) n += "/" + std::to_string(s.product_keep);
+    return n;
+}
 
 void print(const polardot::Widths& w, const Sweep& s) {
     const polardot::AccuracyResult& r = s.result;
     std::printf(
         "%-6s %-11s ANGLE_W=%-2d COS_W=%-2d vectors %-12llu worst %.4f LSB at %u,%u,%u,%u  "
         "rms %.4f LSB  (%.1f s)\n",
-        polardot::formula_name(s.formula), s.mode, w.angle_w, w.cos_w,
+        name(s).c_str(), s.mode, w.angle_w, w.cos_w,
         static_cast<unsigned long long>(r.vectors), r.worst_lsb, r.worst_at.alpha_n,
         r.worst_at.beta_n, r.worst_at.alpha_l, r.worst_at.beta_l, r.rms_lsb(), s.seconds);
 }
@@ -101,6 +109,7 @@ void write_sweeps_json(const std::string& path, const polardot::Widths& w,
         json.begin_object();
         json.field("formula", polardot::formula_name(s.formula));
         json.field("mode", s.mode);
+        if (s.product_keep != polardot::kExactProduct) json.field("product_keep", s.product_keep);
         json.field("vectors", r.vectors);
         json.field("worst", r.worst_lsb);
         json.field("rms", r.rms_lsb());
@@ -155,6 +164,12 @@ int main(int argc, char** argv) {
                    "paper (7, the golden model), pts (5), ikedo (3 corrected), kim (2), cart (1), "
                    "or all")
         ->capture_default_str();
+    int product_keep = polardot::kExactProduct;
+    app.add_option("--product-keep", product_keep,
+                   "K: formulas (2) and (3) with cos aN cos aL rounded to COS_W + K fraction bits "
+                   "before its second multiply (docs/accuracy.md, \"Narrower products\"); "
+                   "default exact")
+        ->check(CLI::Range(-30, 30));
     app.add_option("--assert-bound", bound, "exit 1 when the worst error exceeds B LSB");
     app.add_flag("--list-formulas", list_formulas,
                  "list every formula: equation, text, lookups, multipliers and the paper's "
@@ -202,13 +217,23 @@ int main(int argc, char** argv) {
         return 2;
     }
     double worst = 0.0;
+    for (const polardot::Formula f : formulas) {
+        if (product_keep != polardot::kExactProduct &&
+            (!polardot::formula_has_product_keep(f) || product_keep > w.cos_w ||
+             product_keep < 1 - w.cos_w)) {
+            std::cerr << "polardot-accuracy: --product-keep " << product_keep
+                      << " needs --formula kim or ikedo and 1 - COS_W <= K <= COS_W\n";
+            return 2;
+        }
+    }
     std::vector<Sweep> sweeps;
     auto timed = [&](polardot::Formula f, const char* what, auto run) {
         const auto t0 = std::chrono::steady_clock::now();
         const polardot::AccuracyResult r = run();
         sweeps.push_back(
             {f, what, r,
-             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()});
+             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+             product_keep});
         print(w, sweeps.back());
         worst = std::max(worst, r.worst_lsb);
     };
@@ -218,14 +243,14 @@ int main(int argc, char** argv) {
         if (exhaustive) {
             timed(f, "exhaustive", [&] {
                 return golden ? polardot::sweep_exhaustive(w, threads)
-                              : polardot::sweep_formula_exhaustive(f, w, threads);
+                              : polardot::sweep_formula_exhaustive(f, w, threads, product_keep);
             });
         }
         if (saturated) timed(f, "saturated", [&] { return polardot::sweep_saturated(w, threads); });
         if (random) {
             timed(f, "random", [&] {
                 return golden ? polardot::sweep_random(w, random, seed)
-                              : polardot::sweep_formula_random(f, w, random, seed);
+                              : polardot::sweep_formula_random(f, w, random, seed, product_keep);
             });
         }
     }

@@ -3,3 +3,4 @@
 # and the committed PROM1 tables against a fresh generation.
 polardot_catch_test(test_golden golden SOURCES test_golden.cpp LINKS polardot_vectors)
 polardot_catch_test(test_prom_files prom SOURCES test_prom_files.cpp LINKS polardot_golden)
+polardot_catch_test(test_narrow golden SOURCES test_narrow.cpp LINKS polardot_golden)

@@ -40,8 +40,11 @@ AccuracyResult sweep_saturated(const Widths& widths, unsigned threads);
 // input, 2^(3 ANGLE_W) vectors for the polar formulas (the result depends on
 // the azimuth difference alone) and 2^(4 ANGLE_W) for the Cartesian one,
 // whose components depend on each azimuth.
-AccuracyResult sweep_formula_exhaustive(Formula formula, const Widths& widths, unsigned threads);
+// product_keep: FormulaModel's (kExactProduct, or a narrower product of (2)
+// and (3)).
+AccuracyResult sweep_formula_exhaustive(Formula formula, const Widths& widths, unsigned threads,
+                                        int product_keep = kExactProduct);
 AccuracyResult sweep_formula_random(Formula formula, const Widths& widths, std::uint64_t count,
-                                    std::uint64_t seed);
+                                    std::uint64_t seed, int product_keep = kExactProduct);
 
 }  // namespace polardot

@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -85,17 +86,33 @@ std::int32_t quantize_component(int cos_w, double value);
 
 // The arithmetic of each formula from its table reads (x 2^-cos_w each).
 std::int32_t cartesian_dot(int cos_w, const CartesianVector& n, const CartesianVector& l);
+// product_keep: the cheaper variants of (2) and (3) (docs/accuracy.md,
+// "Narrower products"): the product cos aN cos aL (x 2^-2cos_w) rounded half
+// up to x 2^-(cos_w + product_keep) before it is multiplied again, so that
+// the second multiplier is (cos_w + product_keep + 2) x (cos_w + 2) bits
+// instead of (2 cos_w + 2) x (cos_w + 2).  kExactProduct (or cos_w) keeps
+// it exact, the blocks' arithmetic today.  product_keep may be negative
+// (down to 1 - cos_w): the product then keeps fewer fraction bits than the
+// cosines have.
+inline constexpr int kExactProduct = std::numeric_limits<int>::max();
 std::int32_t kim_dot(int cos_w, std::int32_t cos_n, std::int32_t cos_l, std::int32_t sin_n,
-                     std::int32_t sin_l, std::int32_t c);
+                     std::int32_t sin_l, std::int32_t c, int product_keep = kExactProduct);
 std::int32_t ikedo_dot(int cos_w, std::int32_t g1, std::int32_t cos_n, std::int32_t cos_l,
-                       std::int32_t c);
+                       std::int32_t c, int product_keep = kExactProduct);
+// Whether a formula has the product that product_keep narrows: (2) and (3).
+constexpr bool formula_has_product_keep(Formula f) {
+    return f == Formula::kim || f == Formula::ikedo;
+}
 std::int32_t product_to_sum_dot(int cos_w, std::int32_t g1, std::int32_t g2, std::int32_t c);
 
 class FormulaModel {
 public:
-    FormulaModel(Formula formula, const Widths& widths);
+    // product_keep: kExactProduct, or 1 - cos_w .. cos_w for (2) and (3) (above);
+    // std::invalid_argument otherwise.
+    FormulaModel(Formula formula, const Widths& widths, int product_keep = kExactProduct);
 
     Formula formula() const { return formula_; }
+    int product_keep() const { return product_keep_; }
     const Widths& widths() const { return table_.widths(); }
 
     // The result of the formula's block for four angle codes.  For the
@@ -118,6 +135,7 @@ private:
     CartesianVector quantized(std::uint32_t alpha, std::uint32_t beta) const;
 
     Formula formula_;
+    int product_keep_;
     CosTable table_;
     std::vector<double> cos_, sin_;  // of every angle code, for the Cartesian components
     std::vector<CartesianVector>
