@@ -109,15 +109,15 @@ struct Product {
     int frac;
 };
 Product narrowed_product(int cos_w, std::int32_t cos_n, std::int32_t cos_l, int keep) {
-    const std::int64_t exact = std::int64_t{cos_n} * cos_l;  // x 2^-2cos_w
-    if (keep >= cos_w) return {exact, 2 * cos_w};  // kExactProduct too
+    const std::int64_t exact = std::int64_t{cos_n} * cos_l;   // x 2^-2cos_w
+    if (keep >= cos_w) return {exact, 2 * cos_w};             // kExactProduct too
     return {round_shift(exact, cos_w - keep), cos_w + keep};  // x 2^-(cos_w + keep)
 }
 }  // namespace
 
 std::int32_t kim_dot(int cos_w, std::int32_t cos_n, std::int32_t cos_l, std::int32_t sin_n,
                      std::int32_t sin_l, std::int32_t c, int product_keep) {
-    const std::int64_t mul_s = std::int64_t{sin_n} * sin_l;  // x 2^-2cos_w
+    const std::int64_t mul_s = std::int64_t{sin_n} * sin_l;                     // x 2^-2cos_w
     const Product mul_c = narrowed_product(cos_w, cos_n, cos_l, product_keep);  // x 2^-frac
     const std::int64_t mul_cc = mul_c.value * c;  // x 2^-(mul_c.frac + cos_w)
     // the sum at the finer of the two scales: 2 cos_w (MUL_S) or MUL_CC's
@@ -130,9 +130,9 @@ std::int32_t kim_dot(int cos_w, std::int32_t cos_n, std::int32_t cos_l, std::int
 std::int32_t ikedo_dot(int cos_w, std::int32_t g1, std::int32_t cos_n, std::int32_t cos_l,
                        std::int32_t c, int product_keep) {
     const Product mul_c = narrowed_product(cos_w, cos_n, cos_l, product_keep);  // x 2^-frac
-    const std::int64_t sum_c = std::int64_t{c} - (1LL << cos_w);  // x 2^-cos_w
-    const std::int64_t mul_e = mul_c.value * sum_c;               // x 2^-(frac + cos_w)
-    const int frac = mul_c.frac + cos_w;                          // of the sum
+    const std::int64_t sum_c = std::int64_t{c} - (1LL << cos_w);                // x 2^-cos_w
+    const std::int64_t mul_e = mul_c.value * sum_c;  // x 2^-(frac + cos_w)
+    const int frac = mul_c.frac + cos_w;             // of the sum
     return round_shift(std::int64_t{g1} * (1LL << (frac - cos_w)) + mul_e, frac - cos_w);
 }
 
@@ -148,11 +148,10 @@ FormulaModel::FormulaModel(Formula formula, const Widths& widths, int product_ke
     if (product_keep != kExactProduct &&
         (!formula_has_product_keep(formula) || product_keep < 1 - widths.cos_w ||
          product_keep > widths.cos_w)) {
-        throw std::invalid_argument(std::string("FormulaModel: product_keep ") +
-                                    std::to_string(product_keep) + " for formula " +
-                                    formula_name(formula) + " (" + std::to_string(1 - widths.cos_w) + ".." +
-                                    std::to_string(widths.cos_w) +
-                                    " for kim and ikedo only)");
+        throw std::invalid_argument(
+            std::string("FormulaModel: product_keep ") + std::to_string(product_keep) +
+            " for formula " + formula_name(formula) + " (" + std::to_string(1 - widths.cos_w) +
+            ".." + std::to_string(widths.cos_w) + " for kim and ikedo only)");
     }
     if (formula == Formula::cartesian) {
         cos_.resize(widths.angle_codes());

@@ -42,9 +42,9 @@ void print(const polardot::Widths& w, const Sweep& s) {
     std::printf(
         "%-6s %-11s ANGLE_W=%-2d COS_W=%-2d vectors %-12llu worst %.4f LSB at %u,%u,%u,%u  "
         "rms %.4f LSB  (%.1f s)\n",
-        name(s).c_str(), s.mode, w.angle_w, w.cos_w,
-        static_cast<unsigned long long>(r.vectors), r.worst_lsb, r.worst_at.alpha_n,
-        r.worst_at.beta_n, r.worst_at.alpha_l, r.worst_at.beta_l, r.rms_lsb(), s.seconds);
+        name(s).c_str(), s.mode, w.angle_w, w.cos_w, static_cast<unsigned long long>(r.vectors),
+        r.worst_lsb, r.worst_at.alpha_n, r.worst_at.beta_n, r.worst_at.alpha_l, r.worst_at.beta_l,
+        r.rms_lsb(), s.seconds);
 }
 
 void print_formulas() {

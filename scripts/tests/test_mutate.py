@@ -86,3 +86,29 @@ def test_a_testbench_verdict_is_read_strictly(tmp_path):
     assert mutate.judge_tb(good.replace("0 of 3", "1 of 3"), str(results), [1, 2])[0]
     assert mutate.judge_tb("tb_polardot: TIMEOUT after 9 clocks", str(results), [1, 2])[0]
     assert mutate.judge_tb("", str(results), [1, 2])[0]
+
+
+def test_a_cover_kills_only_when_every_frame_was_searched(monkeypatch):
+    """level_formal: a cover reached goes on; not reached in all of
+    prove.SEARCH_FRAMES kills; a search cut short by its time says nothing."""
+    monkeypatch.setattr(mutate.prove, "build", lambda job, work: "model.aig")
+    frames = mutate.prove.SEARCH_FRAMES
+    reached = (0, 'Output 0 of miter "m" was asserted in frame 17. Time = 0.1 sec')
+    answers = {}
+
+    def fake_run(cmd, timeout, cwd=None, env=None):
+        script = cmd[-1]
+        if "-F 20" in script:
+            return 0, "No output asserted in 20 frames."
+        return answers["cover"]
+
+    monkeypatch.setattr(mutate, "run", fake_run)
+    answers["cover"] = reached
+    assert mutate.level_formal(None, "paper_fast", "rtl", "work")[0] is False
+    answers["cover"] = (0, "No output asserted in %d frames. Resource limit reached." % frames)
+    killed, why = mutate.level_formal(None, "paper_fast", "rtl", "work")
+    assert killed and "not reached in %d clocks" % frames in why
+    answers["cover"] = (0, "No output asserted in 9 frames. Reached timeout (60 seconds).")
+    assert mutate.level_formal(None, "paper_fast", "rtl", "work")[0] is False
+    answers["cover"] = (None, "")
+    assert mutate.level_formal(None, "paper_fast", "rtl", "work")[0] is False

@@ -62,11 +62,15 @@ std::int64_t ikedo_expected(int c_w, std::int64_t g1, std::int64_t cn, std::int6
 std::int32_t read(std::mt19937_64& rng, int c_w) {
     const std::int32_t top = (1 << c_w) - 1;
     switch (rng() % 8) {
-        case 0: return top;
-        case 1: return -top;
-        case 2: return 0;
+        case 0:
+            return top;
+        case 1:
+            return -top;
+        case 2:
+            return 0;
         default:
-            return static_cast<std::int32_t>(static_cast<std::int64_t>(rng() % (2U * top + 1)) - top);
+            return static_cast<std::int32_t>(static_cast<std::int64_t>(rng() % (2U * top + 1)) -
+                                             top);
     }
 }
 }  // namespace
