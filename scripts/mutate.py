@@ -523,11 +523,28 @@ LEVEL_RUN = {"lint": level_lint, "icarus": level_icarus, "formal": level_formal,
              "verilator": level_verilator}
 
 
+def harness_id():
+    """16 hex digits over what decides a verdict: this script, the formal
+    harness and its driver, the Icarus/Verilator testbench, the lint waivers
+    and every RTL file.  A record of another harness is not reused."""
+    h = hashlib.sha256()
+    paths = [os.path.abspath(__file__), TB, LINT_VLT]
+    paths += sorted(os.path.join(ROOT, "formal", f) for f in os.listdir(os.path.join(ROOT, "formal"))
+                    if f.endswith((".py", ".sv", ".v")))
+    paths += sorted(os.path.join(RTL, f) for f in os.listdir(RTL) if f.endswith(".v"))
+    for path in paths:
+        with open(path, "rb") as f:
+            h.update(hashlib.sha256(f.read()).hexdigest().encode() + b"  " +
+                     os.path.relpath(path, ROOT).encode() + b"\n")
+    return h.hexdigest()[:16]
+
+
 def run_mutant(args):
     """The levels in order, cheapest first, on each block that uses the
     file; the first kill ends it (with every_level, all of them run)."""
-    m, out_dir, every_level = args
+    m, out_dir, every_level, harness = args
     result = {k: v for k, v in m.items() if k != "new_line"}
+    result["harness"] = harness
     result["levels"] = {}
     start = time.monotonic()
     for design in m["designs"]:
@@ -665,8 +682,10 @@ def main(argv=None):
     os.makedirs(args.out, exist_ok=True)
     start = time.monotonic()
     # Each result is appended to results.jsonl as it ends; a run again skips
-    # the mutants on record there (an id names the file, line and edit).
+    # the mutants on record there (an id names the file, line and edit) that
+    # the same harness judged (harness_id: the script, tests and RTL).
     log = os.path.join(args.out, "results.jsonl" if not args.sample else "sample.jsonl")
+    harness = harness_id()
     done = {}
     if os.path.exists(log) and not args.sample:
         with open(log) as f:
@@ -675,7 +694,8 @@ def main(argv=None):
                     r = json.loads(line)
                 except ValueError:
                     continue  # a line cut short by a kill
-                done[r["id"]] = r
+                if r.get("harness") == harness:
+                    done[r["id"]] = r
     results = [done[m["id"]] for m in mutants if m["id"] in done]
     todo = [m for m in mutants if m["id"] not in done]
     if results:
@@ -683,7 +703,7 @@ def main(argv=None):
             len(results), len(mutants), log, len(todo)), flush=True)
     with open(log, "a") as logf, \
             concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
-        for r in pool.map(run_mutant, [(m, args.out, args.every_level) for m in todo]):
+        for r in pool.map(run_mutant, [(m, args.out, args.every_level, harness) for m in todo]):
             results.append(r)
             logf.write(json.dumps(r) + "\n")
             logf.flush()

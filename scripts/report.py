@@ -536,11 +536,15 @@ def toolchain_words(data):
                  "The ice40_dsp check (`check -assert` right after DSP mapping) failed for %s "
                  "with Debian's tools and %s with PyPI's (column `notes`)." %
                  tuple(", ".join(b) or "no block" for b in bugs))
+    d5 = [(l5["(5)"] - l5[p]) / l5[p] * 100 for l5 in (ld, lp)]
+    pts = ("(5) takes %.1f %% and %.1f %% %s LUTs than (7)" %
+           (abs(d5[0]), abs(d5[1]), "more" if d5[0] > 0 and d5[1] > 0 else
+            "fewer" if d5[0] < 0 and d5[1] < 0 else "more or fewer"))
     return (f"**Two toolchains.** By HX8K LUTs the pipelined blocks rank {' < '.join(od)} with "
             f"Debian's tools and {order}.  (7) takes {ld[p]:.0f} and {lp[p]:.0f} LUTs; (2) "
             f"{ld[k] / ld[p]:.1f} and {lp[k] / lp[p]:.1f} times as many, (3) {ld[i] / ld[p]:.1f} "
-            f"and {lp[i] / lp[p]:.1f} times.  That (7) is cheaper than (2) and (3) {verdict}.  "
-            + bug_words)
+            f"and {lp[i] / lp[p]:.1f} times; {pts}.  That (7) is cheaper than (2) and (3) "
+            f"{verdict}.  " + bug_words)
 
 
 def goal_rows(data):
