@@ -57,7 +57,7 @@ def sweep(build, formula, width, keep, random_n):
     return {"worst": s["worst"], "rms": s["rms"], "vectors": s["vectors"], "at": s["at"]}
 
 
-def narrowest(exact, tried, limit_of):
+def narrowest(tried, limit_of):
     """The narrowest K of the unbroken run from the widest down whose worst
     error is within limit_of(width) at every width set; tried: [(K, {width:
     sweep})] from the widest K down.  None when even the widest fails."""
@@ -76,16 +76,18 @@ def search(build, random_n, sweep_fn=sweep):
     for f in FORMULAS:
         exact = {w: sweep_fn(build, f, w, None, random_n) for w in WIDTHS}
         limit_a = {w: exact[w]["worst"] + BUDGET_A_MARGIN for w in WIDTHS}
+        b_reachable = all(exact[w]["worst"] <= BUDGET_B + EPS for w in WIDTHS)
+        # the search goes down until the wider of the budgets in play breaks
+        stop = {w: max(limit_a[w], BUDGET_B) if b_reachable else limit_a[w] for w in WIDTHS}
         tried = []
         top = min(c for _, c, _ in WIDTHS.values())  # K <= COS_W at every width set
         for keep in range(top, -top, -1):
             res = {w: sweep_fn(build, f, w, keep, random_n) for w in WIDTHS}
             tried.append((keep, res))
-            if any(res[w]["worst"] > limit_a[w] + EPS for w in WIDTHS):
-                break  # wider budgets than A are not searched; B <= A here
-        a = narrowest(exact, tried, lambda w: limit_a[w])
-        b_reachable = all(exact[w]["worst"] <= BUDGET_B + EPS for w in WIDTHS)
-        b = narrowest(exact, tried, lambda w: BUDGET_B) if b_reachable else None
+            if any(res[w]["worst"] > stop[w] + EPS for w in WIDTHS):
+                break
+        a = narrowest(tried, lambda w: limit_a[w])
+        b = narrowest(tried, lambda w: BUDGET_B) if b_reachable else None
         record["formulas"][f] = {
             "exact": exact, "limit_a": limit_a, "budget_a": a, "budget_b": b,
             "budget_b_reachable": b_reachable,

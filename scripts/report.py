@@ -260,30 +260,31 @@ def md_table(header, rows):
 
 
 # ------------------------------------------------------------ the run
-def run_minutes(versions, now):
-    """Minutes from synth/cost.sh's start (the "date:" line of its
-    versions.txt) to this page, or None when that line is missing."""
+def cost_start(versions):
+    """When synth/cost.sh started (the "date:" line of its versions.txt), or None."""
     m = re.search(r"^date: (\S+)Z$", versions or "", re.M)
     if not m:
         return None
-    start = datetime.datetime.strptime(m.group(1), "%Y-%m-%dT%H:%M:%S").replace(
+    return datetime.datetime.strptime(m.group(1), "%Y-%m-%dT%H:%M:%S").replace(
         tzinfo=datetime.timezone.utc)
-    return round((now - start).total_seconds() / 60, 1)
+
+
+def run_minutes(versions, now):
+    """Minutes from synth/cost.sh's start to this page, or None when the
+    start is not recorded."""
+    start = cost_start(versions)
+    return None if start is None else round((now - start).total_seconds() / 60, 1)
 
 
 def run_seconds(cost_dir):
-    """Seconds one synth/cost.sh run took: from the "date:" line of its
-    versions.txt to its cost.tsv, written last; None when either is missing."""
+    """Seconds one synth/cost.sh run took: from its start to its cost.tsv,
+    written last; None when either is missing."""
     vpath, tsv = os.path.join(cost_dir, "versions.txt"), os.path.join(cost_dir, "cost.tsv")
     if not (os.path.exists(vpath) and os.path.exists(tsv)):
         return None
     with open(vpath) as fh:
-        m = re.search(r"^date: (\S+)Z$", fh.read(), re.M)
-    if not m:
-        return None
-    start = datetime.datetime.strptime(m.group(1), "%Y-%m-%dT%H:%M:%S").replace(
-        tzinfo=datetime.timezone.utc).timestamp()
-    return max(0, round(os.path.getmtime(tsv) - start))
+        start = cost_start(fh.read())
+    return None if start is None else max(0, round(os.path.getmtime(tsv) - start.timestamp()))
 
 
 def collect(args):

@@ -8,7 +8,8 @@ import narrow
 WORST = {
     "kim": {None: (3.0, 2.87), 8: (3.0, 2.87), 7: (3.0, 2.87), 6: (3.2, 3.1), 5: (3.6, 3.3),
             4: (3.4, 3.0)},
-    "ikedo": {None: (1.5, 1.9), 8: (1.5, 1.9), 7: (1.9, 1.95), 6: (2.1, 1.99), 5: (2.6, 2.0)},
+    "ikedo": {None: (1.2, 1.3), 8: (1.2, 1.3), 7: (1.6, 1.7), 6: (1.9, 1.95), 5: (2.1, 2.0),
+              4: (2.6, 2.7)},
 }
 
 
@@ -24,9 +25,11 @@ def test_the_narrowest_k_of_the_unbroken_run():
     assert kim["budget_a"] == 6
     assert [t["keep"] for t in kim["tried"]] == [8, 7, 6, 5]
     assert kim["budget_b"] is None and not kim["budget_b_reachable"]
-    # ikedo: limits 2.0 / 2.4; K=6 breaks the 8/8 one (2.1), K=7 is within B too
+    # ikedo: budget A is 1.7 / 1.8, K=7 its narrowest; B (2.0) is wider and
+    # the search goes on past A's break: K=6 within B, K=5 not (2.1)
     assert ikedo["budget_a"] == 7
-    assert ikedo["budget_b_reachable"] and ikedo["budget_b"] == 7
+    assert ikedo["budget_b_reachable"] and ikedo["budget_b"] == 6
+    assert [t["keep"] for t in ikedo["tried"]] == [8, 7, 6, 5]
 
 
 def test_the_table_follows_the_record():
@@ -35,7 +38,7 @@ def test_the_table_follows_the_record():
     assert "| (2) | 3.0000 / 2.8700 | 3.5000 / 3.3700 | 6 |" in text
     assert "20 x 13 bits (exact: 26 x 13)" in text  # C + K + 2 = 12 + 6 + 2
     assert "unreachable" in text
-    assert "| (3) corrected |" in text and "K = 7 |" in text
+    assert "| (3) corrected |" in text and "K = 6 |" in text
 
 
 def test_product_bits():
