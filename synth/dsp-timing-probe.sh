@@ -20,11 +20,12 @@ grep -q 'SB_MAC16 *1$' "$out/stat.txt" || { echo "dsp-timing-probe: no SB_MAC16 
 nextpnr-ice40 --up5k --package sg48 --json "$out/probe.json" --asc "$out/probe.asc" \
   --pcf-allow-unconstrained --timing-allow-fail --freq 100 --seed 1 -q -l "$out/pnr.log" >/dev/null 2>&1
 python3 "$root/scripts/dsp_timing.py" "$out/probe.asc" >"$out/timing.json"
-python3 - "$out/timing.json" "$out/pnr.log" <<'PY'
-import json, re, sys
+python3 - "$out/timing.json" "$out/pnr.log" "$root/scripts" <<'PY'
+import json, sys
+sys.path.insert(0, sys.argv[3])
+from report import last_fmax  # scripts/report.py: the Fmax of a nextpnr log
 t = json.load(open(sys.argv[1]))
-pnr = open(sys.argv[2]).read()
-nextpnr = float(re.findall(r"Max frequency for clock +'clk_i[^']*': ([\d.]+) MHz", pnr)[-1])
+nextpnr = last_fmax(open(sys.argv[2]).read())
 placed, timed = t["as_mapped"], t["dsp_timed"]
 problems = []
 if t["mac16"] != 1 or t["reclassified"] != 1 or t["untimed"]:

@@ -223,13 +223,14 @@ def test_the_run_time_is_from_cost_sh_start_to_the_page():
 def test_the_readme_verdict_follows_the_figures():
     by, acc = report.parse_report(committed())
     lut = lambda b: {c: float(b[c]["hx8k_lut4"]) for c, _ in report.README_ROWS}  # noqa: E731
-    assert "(7) wins against (2) and (3)" in report.summary_verdict(by, lut(by))
+    up = lambda b: {c: float(b[c]["up5k_lut4"]) for c in ("cart", "paper_pipe")}  # noqa: E731
+    assert "(7) wins against (2) and (3)" in report.summary_verdict(by, lut(by), up(by))
     by["pts_pipe"] = dict(by["pts_pipe"], hx8k_lut4=str(float(by["paper_pipe"]["hx8k_lut4"]) * 1.02))
-    assert "ties with (5)" in report.summary_verdict(by, lut(by))
+    assert "ties with (5)" in report.summary_verdict(by, lut(by), up(by))
     by["kim_pipe"] = dict(by["kim_pipe"], hx8k_lut4="10")
-    assert "does not beat both (2) and (3)" in report.summary_verdict(by, lut(by))
+    assert "does not beat both (2) and (3)" in report.summary_verdict(by, lut(by), up(by))
     by["cart"] = dict(by["cart"], up5k_lut4="9999")
-    assert "keeps its lead over the Cartesian form" in report.summary_verdict(by, lut(by))
+    assert "keeps its lead over the Cartesian form" in report.summary_verdict(by, lut(by), up(by))
 
 
 def test_the_toolchain_words_follow_both_runs():
