@@ -19,17 +19,17 @@
 //              and set PROM_FILE before hierarchy: without -defer, Yosys
 //              elaborates each block at its default PROM_FILE = "".
 //
-// FORMULA is a set, not a range: 2, 3, 5 or 7 (polardot_polar); and STAGES
-// above 0 and MUL_CHUNKS above its default 2 need formula (7) (the others'
-// arithmetic has no register stage):
+// FORMULA is a set, not a range: 2, 3, 5 or 7 (polardot_polar); and KEEP
+// below COS_W (a rounded cos aN cos aL) needs formula (2) or (3), the only
+// ones that multiply a product again:
 //
 //   with Verilator and Icarus: ... polardot_polar: FORMULA = 4 is not a
 //              polar formula of the study: 2, 3, 5 or 7 (rtl/polardot_check.v)
-//              ... polardot_polar: STAGES = 1 needs FORMULA 7; FORMULA = 2
-//              has no register stage, STAGES at most 0 (rtl/polardot_check.v)
+//              ... polardot_polar: KEEP = 11 needs FORMULA 2 or 3; FORMULA = 7
+//              multiplies no product again, KEEP = COS_W = 12 (rtl/polardot_check.v)
 //   with Yosys: ERROR: polardot: FORMULA is not a polar formula of the
 //              study: 2, 3, 5 or 7 (rtl/polardot_check.v), and
-//              ERROR: polardot: STAGES above 0 needs FORMULA 7 (rtl/polardot_check.v)
+//              ERROR: polardot: KEEP below COS_W needs FORMULA 2 or 3 (rtl/polardot_check.v)
 //
 // ANGLE_W and COS_W are the golden model's Widths::kMinAngleW..kMaxAngleW
 // and kMinCosW..kMaxCosW (golden/include/polardot/widths.hpp); the test
@@ -41,8 +41,10 @@
 //   FORMULA     the equation of polardot_polar            2, 3, 5 or 7
 //   ANGLE_W     angle code width                          [3, 24]
 //   COS_W       PROM word width                           [2, 28]
-//   STAGES      register stages in the arithmetic         [0, 3]; > 0 with FORMULA 7 only
-//   MUL_CHUNKS  slices of MUL1 (polardot_combine)         [1, 4]; > 2 with FORMULA 7 only
+//   STAGES      register stages in the arithmetic         [0, 3]
+//   MUL_CHUNKS  slices of the last multiplier (combines)  [1, 4]
+//   KEEP        fraction bits of cos aN cos aL beyond     [2 - COS_W, COS_W]; < COS_W with
+//               COS_W (polardot_combine_kim, _ikedo)      FORMULA 2 or 3 only
 //   CHUNKS      slices of polardot_mul                    [1, 4]
 //   ONE_PROM    0 or 1
 //   LOOKUPS     cosine reads per result (polardot_shell)  [2, 5]
@@ -50,7 +52,7 @@
 //   PROM_NAME   the module's name for PROM_FILE, for the message
 //   WIDTH       a register or word width                   [1, 128]
 //   ADDR_W      ROM address width                         [ANGLE_W range - 2]
-//   A_W, B_W    multiplier operand widths                 [COS_W range + 2]
+//   A_W, B_W    multiplier operand widths                 [COS_W min + 1, 2 x COS_W max + 2]
 //   IN_W        input word width (polardot_shell)         [1, 4 x largest ANGLE_W]
 //   ENABLE, REG 0 or 1
 module polardot_check #(
@@ -60,6 +62,7 @@ module polardot_check #(
     parameter integer COS_W      = 12,
     parameter integer STAGES     = 0,
     parameter integer MUL_CHUNKS = 1,
+    parameter integer KEEP       = COS_W,
     parameter integer CHUNKS     = 1,
     parameter integer ONE_PROM   = 0,
     parameter integer LOOKUPS    = 3,
@@ -89,14 +92,12 @@ module polardot_check #(
   localparam integer WidthMax = 128;  // the widest register, 3 COS_W + 5 at COS_W = 28, fits
   localparam integer AddrWMin = AngleWMin - 2;
   localparam integer AddrWMax = AngleWMax - 2;
-  localparam integer MulWMin = CosWMin + 2;
-  localparam integer MulWMax = CosWMax + 2;
+  localparam integer MulWMin = CosWMin + 1;  // the Cartesian products, COS_W + 1 bits
+  localparam integer MulWMax = 2 * CosWMax + 2;  // the second multiplier of (2) and (3) takes a whole product
   localparam integer InWMin = 1;
   localparam integer InWMax = 4 * AngleWMax;
   localparam integer FlagMin = 0;
   localparam integer FlagMax = 1;
-  localparam integer StagedFormula = 7;  // the one formula with register stages, (7)
-  localparam integer MulChunksDefault = 2;  // polardot_polar's and polardot_combine's
 
   // ---------------------------------------------------------------- reports
   // POLARDOT_BAD(name, value, min, max, text): the report of one parameter
@@ -127,6 +128,8 @@ module polardot_check #(
                     "polardot: STAGES is outside its supported range (rtl/polardot_check.v)")
     `POLARDOT_RANGE(g_mul_chunks, "MUL_CHUNKS", MUL_CHUNKS, ChunksMin, ChunksMax,
                     "polardot: MUL_CHUNKS is outside its supported range (rtl/polardot_check.v)")
+    `POLARDOT_RANGE(g_keep, "KEEP", KEEP, 2 - COS_W, COS_W,
+                    "polardot: KEEP is outside its supported range (rtl/polardot_check.v)")
     `POLARDOT_RANGE(g_chunks, "CHUNKS", CHUNKS, ChunksMin, ChunksMax,
                     "polardot: CHUNKS is outside its supported range (rtl/polardot_check.v)")
     `POLARDOT_RANGE(g_one_prom, "ONE_PROM", ONE_PROM, FlagMin, FlagMax,
@@ -162,28 +165,20 @@ module polardot_check #(
 `endif
     end
 
-    // Register stages, and MUL1's slices with them, are (7)'s alone: the
-    // arithmetic of (2), (3) and (5) has none to place.
-`define POLARDOT_STAGED(blk, p_name, p_value, p_most, p_text) \
-    if (FORMULA != StagedFormula && (p_value) > (p_most)) begin : blk \
-      `POLARDOT_RULE(p_name, p_value, p_most, p_text) \
-    end
+    // KEEP below COS_W rounds cos aN cos aL before it is multiplied again:
+    // only (2) and (3) have that product.
+    if (FORMULA != 2 && FORMULA != 3 && KEEP < COS_W) begin : g_keep_formula
 `ifdef SYNTHESIS
-`define POLARDOT_RULE(p_name, p_value, p_most, p_text) \
-      $error(p_text);
+      $error("polardot: KEEP below COS_W needs FORMULA 2 or 3 (rtl/polardot_check.v)");
 `elsif VERILATOR
-`define POLARDOT_RULE(p_name, p_value, p_most, p_text) \
-      $error("%0s: %0s = %0d needs FORMULA 7; FORMULA = %0d has no register stage, %0s at most %0d (rtl/polardot_check.v)", \
-             MODULE, p_name, p_value, FORMULA, p_name, p_most);
+      $error("%0s: KEEP = %0d needs FORMULA 2 or 3; FORMULA = %0d multiplies no product again, KEEP = COS_W = %0d (rtl/polardot_check.v)",
+             MODULE, KEEP, FORMULA, COS_W);
 `else
-`define POLARDOT_RULE(p_name, p_value, p_most, p_text) \
-      initial $fatal(1, "%0s: %0s = %0d needs FORMULA 7; FORMULA = %0d has no register stage, %0s at most %0d (rtl/polardot_check.v)", \
-                     MODULE, p_name, p_value, FORMULA, p_name, p_most);
+      initial
+        $fatal(1, "%0s: KEEP = %0d needs FORMULA 2 or 3; FORMULA = %0d multiplies no product again, KEEP = COS_W = %0d (rtl/polardot_check.v)",
+               MODULE, KEEP, FORMULA, COS_W);
 `endif
-    `POLARDOT_STAGED(g_stages_formula, "STAGES", STAGES, StagesMin,
-                     "polardot: STAGES above 0 needs FORMULA 7 (rtl/polardot_check.v)")
-    `POLARDOT_STAGED(g_mul_chunks_formula, "MUL_CHUNKS", MUL_CHUNKS, MulChunksDefault,
-                     "polardot: MUL_CHUNKS above 2 needs FORMULA 7 (rtl/polardot_check.v)")
+    end
 
     // An empty table name: the PROM would hold X (simulation) or nothing
     // (synthesis), and the block would deliver X or 0 as results.
@@ -201,8 +196,6 @@ module polardot_check #(
     end
   endgenerate
 
-`undef POLARDOT_RULE
-`undef POLARDOT_STAGED
 `undef POLARDOT_RANGE
 `undef POLARDOT_BAD
 

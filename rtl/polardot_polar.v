@@ -17,7 +17,7 @@
 // are read as cosines of the angle minus a quarter turn.
 //
 //   RG1..RG4 (u_shell.held_q) --> the formula's angles --> PROM1 x LOOKUPS (or 1 x LOOKUPS reads)
-//            --> u_shell.cos_q --> u_combine (STAGES registers with (7)) --> u_shell.u_out.dot_q
+//            --> u_shell.cos_q --> u_combine (STAGES registers) --> u_shell.u_out.dot_q
 //
 // Everything but the angles to look up and the arithmetic is the shell,
 // polardot_shell (u_shell): input register, cosine reads, cosine registers,
@@ -34,10 +34,14 @@
 //   ANGLE_W    angle code width: code k means 2*pi*k / 2^ANGLE_W
 //   COS_W      PROM1 word width; results are x 2^-COS_W
 //   ONE_PROM   0: LOOKUPS PROM1 copies, 1: one PROM1 through a multiplexer
-//   STAGES     register stages in the arithmetic, see polardot_combine;
-//              FORMULA 7 only (the others have none: 0)
-//   MUL_CHUNKS slices of MUL1 when STAGES >= 1; FORMULA 7 only (the others
-//              keep the default)
+//   STAGES     register stages in the arithmetic; where each formula
+//              places them: its combine's header (polardot_combine,
+//              _kim, _ikedo, _pts)
+//   MUL_CHUNKS slices of the last multiplier when its partial products are
+//              registered (the combine's header says from which STAGES)
+//   KEEP       fraction bits beyond COS_W kept of cos aN cos aL before it is
+//              multiplied again, FORMULA 2 and 3 only (polardot_combine_kim,
+//              _ikedo); COS_W (the default) keeps it exact
 //   PROM_FILE  absolute path of PROM1's $readmemh file
 //   (ranges and the FORMULA rules: rtl/polardot_check.v)
 //
@@ -52,6 +56,7 @@ module polardot_polar #(
     parameter integer ONE_PROM   = 0,
     parameter integer STAGES     = 0,
     parameter integer MUL_CHUNKS = 2,
+    parameter integer KEEP       = COS_W,
     parameter         PROM_FILE  = ""
 ) (
     input  wire                     clk_i,
@@ -77,6 +82,7 @@ module polardot_polar #(
       .ONE_PROM  (ONE_PROM),
       .STAGES    (STAGES),
       .MUL_CHUNKS(MUL_CHUNKS),
+      .KEEP      (KEEP),
       .PROM_FILE (PROM_FILE)
   ) u_check ();
 
@@ -132,8 +138,13 @@ module polardot_polar #(
         assign addr = {d_beta, sin_l, sin_n, rg3, rg1};
 
         polardot_combine_kim #(
-            .COS_W(COS_W)
+            .COS_W     (COS_W),
+            .KEEP      (KEEP),
+            .STAGES    (STAGES),
+            .MUL_CHUNKS(MUL_CHUNKS)
         ) u_combine (
+            .clk_i(clk_i),
+            .en_i (stage_en),
             .cn_i (cos[0*CW+:CW]),
             .cl_i (cos[1*CW+:CW]),
             .sn_i (cos[2*CW+:CW]),
@@ -141,7 +152,6 @@ module polardot_polar #(
             .c_i  (cos[4*CW+:CW]),
             .dot_o(result)
         );
-        wire unused_ok = &{1'b0, stage_en};  // STAGES = 0: no stage to enable
       end
       3: begin : g_ikedo
         wire [ANGLE_W-1:0] d_alpha = rg3 - rg1;  // ANGLE_W bits, mod 2^ANGLE_W: aL - aN
@@ -149,15 +159,19 @@ module polardot_polar #(
         assign addr = {d_beta, rg3, rg1, d_alpha};
 
         polardot_combine_ikedo #(
-            .COS_W(COS_W)
+            .COS_W     (COS_W),
+            .KEEP      (KEEP),
+            .STAGES    (STAGES),
+            .MUL_CHUNKS(MUL_CHUNKS)
         ) u_combine (
+            .clk_i(clk_i),
+            .en_i (stage_en),
             .g1_i (cos[0*CW+:CW]),
             .cn_i (cos[1*CW+:CW]),
             .cl_i (cos[2*CW+:CW]),
             .c_i  (cos[3*CW+:CW]),
             .dot_o(result)
         );
-        wire unused_ok = &{1'b0, stage_en};  // STAGES = 0: no stage to enable
       end
       5: begin : g_pts
         wire [ANGLE_W-1:0] sum1 = rg1 + rg3;  // ANGLE_W bits, mod 2^ANGLE_W: aN + aL
@@ -166,14 +180,17 @@ module polardot_polar #(
         assign addr = {sum3, sum2, sum1};
 
         polardot_combine_pts #(
-            .COS_W(COS_W)
+            .COS_W     (COS_W),
+            .STAGES    (STAGES),
+            .MUL_CHUNKS(MUL_CHUNKS)
         ) u_combine (
+            .clk_i(clk_i),
+            .en_i (stage_en),
             .g1_i (cos[1*CW+:CW]),
             .g2_i (cos[0*CW+:CW]),
             .c_i  (cos[2*CW+:CW]),
             .dot_o(result)
         );
-        wire unused_ok = &{1'b0, stage_en};  // STAGES = 0: no stage to enable
       end
       default: begin : g_paper  // 7
         wire [ANGLE_W-1:0] sum1 = rg1 + rg3;  // ANGLE_W bits, mod 2^ANGLE_W: aN + aL

@@ -13,6 +13,8 @@ As a command, for the shell scripts (one item per line):
   blocks.py params BLOCK                    its parameters, NAME=VALUE
   blocks.py width-sets [BLOCK]              supported ANGLE_W:COS_W sets
   blocks.py prom A:C                        PROM1's table for a width set
+  blocks.py sweep-blocks                    the blocks of the pipelining search
+  blocks.py sliced BLOCK STAGES             the MUL_CHUNKS the search runs there
 
 Exit status 2 names an unknown block, fileset or key.
 """
@@ -81,6 +83,21 @@ def width_sets(m, name=None):
     return list(block(m, name)["width_sets"] if name else m["width_sets"])
 
 
+def sweep_blocks(m):
+    return list(m["sweep"]["blocks"])
+
+
+def sliced(m, name, stages):
+    """The MUL_CHUNKS the pipelining search runs for a block at STAGES: 1 to
+    4 from the STAGES at which its last multiplier is sliced, else 1 (the
+    other values would build the same design)."""
+    try:
+        first = m["sweep"]["blocks"][name]
+    except KeyError:
+        raise ManifestError("block %r is not in the sweep of %s" % (name, MANIFEST)) from None
+    return [1, 2, 3, 4] if stages >= first else [1]
+
+
 def split_widths(text):
     a, c = text.split(":")
     return int(a), int(c)
@@ -112,6 +129,10 @@ def main(argv=None):
     p.add_argument("name", nargs="?")
     p = sub.add_parser("prom")
     p.add_argument("widths")
+    sub.add_parser("sweep-blocks")
+    p = sub.add_parser("sliced")
+    p.add_argument("name")
+    p.add_argument("stages", type=int)
     a = ap.parse_args(argv)
     m = load()
     try:
@@ -134,6 +155,10 @@ def main(argv=None):
             out = ["%s=%s" % kv for kv in params(m, a.name).items()]
         elif a.cmd == "width-sets":
             out = width_sets(m, a.name)
+        elif a.cmd == "sweep-blocks":
+            out = sweep_blocks(m)
+        elif a.cmd == "sliced":
+            out = sliced(m, a.name, a.stages)
         else:
             out = [prom_table(m, a.widths)]
     except (ManifestError, ValueError) as e:

@@ -1,14 +1,17 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
 # verilator --lint-only -Wall on every block of rtl/blocks.json at every width
-# set it supports, and on the shared units (cosine unit, arithmetic at every
-# STAGES x MUL_CHUNKS, ROM, range check).  Waivers, if any, live in
+# set it supports, and on the shared units (cosine unit, every formula's
+# arithmetic at every STAGES x MUL_CHUNKS and (2) and (3) at KEEP across its
+# range, ROM, range check).  Waivers, if any, live in
 # rtl/lint.vlt with their reasons.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 rtl="$root/rtl"
 blocks() { python3 "$root/scripts/blocks.py" "$@"; }
 mapfile -t core < <(blocks fileset core)
+mapfile -t study_files < <(blocks fileset study)
+study=(polardot_combine_kim polardot_combine_ikedo polardot_combine_pts polardot_combine_cart)
 status=0
 lint() {
   local what="$1"; shift
@@ -41,8 +44,20 @@ for set in $(blocks width-sets); do
   lint "polardot_combine COS_W=$c" "${core[@]}" --top-module polardot_combine -GCOS_W="$c"
   for stages in 1 2 3; do
     for chunks in 1 2 3 4; do
-      lint "polardot_combine COS_W=$c STAGES=$stages MUL_CHUNKS=$chunks" "${core[@]}" \
-           --top-module polardot_combine -GCOS_W="$c" -GSTAGES=$stages -GMUL_CHUNKS=$chunks
+      for unit in polardot_combine "${study[@]}"; do
+        lint "$unit COS_W=$c STAGES=$stages MUL_CHUNKS=$chunks" "${core[@]}" "${study_files[@]}" \
+             --top-module "$unit" -GCOS_W="$c" -GSTAGES=$stages -GMUL_CHUNKS=$chunks
+      done
+    done
+  done
+  # The rounded products of (2) and (3), at both ends of KEEP's range and
+  # around 0, unstaged and staged.
+  for unit in polardot_combine_kim polardot_combine_ikedo; do
+    for keep in $((2 - c)) -1 0 $((c - 1)); do
+      for stages in 0 3; do
+        lint "$unit COS_W=$c KEEP=$keep STAGES=$stages" "${core[@]}" "${study_files[@]}" \
+             --top-module "$unit" -GCOS_W="$c" -GKEEP="$keep" -GSTAGES=$stages -GMUL_CHUNKS=3
+      done
     done
   done
 done

@@ -81,7 +81,7 @@ def search(build, random_n, sweep_fn=sweep):
         stop = {w: max(limit_a[w], BUDGET_B) if b_reachable else limit_a[w] for w in WIDTHS}
         tried = []
         top = min(c for _, c, _ in WIDTHS.values())  # K <= COS_W at every width set
-        for keep in range(top, -top, -1):
+        for keep in range(top, 1 - top, -1):  # down to 2 - COS_W
             res = {w: sweep_fn(build, f, w, keep, random_n) for w in WIDTHS}
             tried.append((keep, res))
             if any(res[w]["worst"] > stop[w] + EPS for w in WIDTHS):

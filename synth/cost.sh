@@ -31,10 +31,14 @@
 #                  logs, stats and netlists (default build/cost)
 #   --only CONFIG  run this configuration only (repeatable); default every
 #                  block of rtl/blocks.json (scripts/blocks.py names); also
-#                  paper_s<STAGES>m<MUL_CHUNKS> (the block paper_pipe with
-#                  those parameters); paper_fast is its file as it stands
-#   --sweep        run paper_s0m1 and paper_s<1..3>m<1..4>, the search for
-#                  paper_fast (instead of the default list)
+#                  BLOCK_s<STAGES>m<MUL_CHUNKS> (the block BLOCK of
+#                  rtl/blocks.json with those parameters, e.g. kim_pipe_a_s2m3);
+#                  paper_fast is its file as it stands
+#   --sweep        the pipelining search, the same for every formula
+#                  (docs/hardware.md): BLOCK_s0m1 and BLOCK_s<1..3>m<1..4> of
+#                  each block in sweep_blocks of rtl/blocks.json, leaving out
+#                  the MUL_CHUNKS that STAGES leaves unsliced (instead of
+#                  the default list)
 #   --no-pnr       skip nextpnr (Fmax and results/s columns are "-")
 #   --sim          also simulate each synth_ice40 netlist against the RTL
 #                  (iverilog, 3000 clocks of random serial input)
@@ -136,8 +140,13 @@ mapfile -t all < <(manifest names)  # every block, in the manifest's order
 if [ ${#only[@]} -gt 0 ]; then
   configs=("${only[@]}")
 elif [ "$sweep" = 1 ]; then
-  configs=(paper_s0m1)
-  for s in 1 2 3; do for m in 1 2 3 4; do configs+=("paper_s${s}m${m}"); done; done
+  configs=()
+  for b in $(manifest sweep-blocks); do
+    configs+=("${b}_s0m1")
+    for s in 1 2 3; do
+      for m in $(manifest sliced "$b" "$s"); do configs+=("${b}_s${s}m${m}"); done
+    done
+  done
 else
   configs=("${all[@]}")
 fi
@@ -146,14 +155,14 @@ fi
 # files (its RTL files), angles (false: the Cartesian block), params
 # (parameter overrides "NAME=VALUE ..." beyond ANGLE_W, COS_W, PROM_FILE),
 # shown (the params column), cpr (clocks per result) and copies (PROM1
-# copies).  paper_s<S>m<M> is the block paper_pipe with STAGES=S and
+# copies).  BLOCK_s<S>m<M> is the block BLOCK with STAGES=S and
 # MUL_CHUNKS=M (the --sweep search).  A block whose own file fixes STAGES
 # and MUL_CHUNKS as localparams (paper_fast) shows those.
 config() {
   local block="$1" over="" p k
   case "$1" in
-    paper_s[0-3]m[1-4]) block=paper_pipe; local sm="${1#paper_s}"
-                        over="STAGES=${sm%m*} MUL_CHUNKS=${sm#*m}" ;;
+    *_s[0-3]m[1-4]) block="${1%_s[0-3]m[1-4]}"; local sm="${1##*_s}"
+                    over="STAGES=${sm%m*} MUL_CHUNKS=${sm#*m}" ;;
   esac
   if ! top=$(manifest get "$block" top 2>/dev/null); then
     echo "cost.sh: unknown configuration $1 (see --help)" >&2; return 2

@@ -146,11 +146,11 @@ std::int32_t product_to_sum_dot(int cos_w, std::int32_t g1, std::int32_t g2, std
 FormulaModel::FormulaModel(Formula formula, const Widths& widths, int product_keep)
     : formula_(formula), product_keep_(product_keep), table_(widths) {
     if (product_keep != kExactProduct &&
-        (!formula_has_product_keep(formula) || product_keep < 1 - widths.cos_w ||
+        (!formula_has_product_keep(formula) || product_keep < 2 - widths.cos_w ||
          product_keep > widths.cos_w)) {
         throw std::invalid_argument(
             std::string("FormulaModel: product_keep ") + std::to_string(product_keep) +
-            " for formula " + formula_name(formula) + " (" + std::to_string(1 - widths.cos_w) +
+            " for formula " + formula_name(formula) + " (" + std::to_string(2 - widths.cos_w) +
             ".." + std::to_string(widths.cos_w) + " for kim and ikedo only)");
     }
     if (formula == Formula::cartesian) {

@@ -220,9 +220,9 @@ int main(int argc, char** argv) {
     for (const polardot::Formula f : formulas) {
         if (product_keep != polardot::kExactProduct &&
             (!polardot::formula_has_product_keep(f) || product_keep > w.cos_w ||
-             product_keep < 1 - w.cos_w)) {
+             product_keep < 2 - w.cos_w)) {
             std::cerr << "polardot-accuracy: --product-keep " << product_keep
-                      << " needs --formula kim or ikedo and 1 - COS_W <= K <= COS_W\n";
+                      << " needs --formula kim or ikedo and 2 - COS_W <= K <= COS_W\n";
             return 2;
         }
     }

@@ -52,3 +52,17 @@ def test_the_command_line_prints_one_item_a_line(capsys):
 def test_an_unknown_block_is_an_error(capsys):
     assert blocks.main(["files", "no_such_block"]) == 2
     assert "no block 'no_such_block'" in capsys.readouterr().err
+
+
+def test_the_sweep_runs_every_slicing_only_where_the_multiplier_is_sliced():
+    m = blocks.load()
+    assert blocks.sweep_blocks(m) == ["cart", "kim_pipe_a", "ikedo_pipe_a", "pts_pipe", "paper_pipe"]
+    assert blocks.sliced(m, "kim_pipe_a", 1) == [1]  # STAGES 1: between the multipliers only
+    assert blocks.sliced(m, "kim_pipe_a", 2) == [1, 2, 3, 4]
+    assert blocks.sliced(m, "paper_pipe", 1) == [1, 2, 3, 4]
+    try:
+        blocks.sliced(m, "fig2", 1)
+    except blocks.ManifestError:
+        pass
+    else:
+        raise AssertionError("fig2 is not in the sweep")

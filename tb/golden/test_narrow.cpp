@@ -79,7 +79,7 @@ TEST_CASE("narrow: kim_dot and ikedo_dot at every product_keep equal the contrac
           "[golden]") {
     for (const int c_w : {8, 12, 14}) {
         std::mt19937_64 rng(static_cast<std::uint64_t>(c_w));
-        for (int keep = 1 - c_w; keep <= c_w; ++keep) {
+        for (int keep = 2 - c_w; keep <= c_w; ++keep) {
             for (int i = 0; i < 4000; ++i) {
                 const std::int32_t cn = read(rng, c_w), cl = read(rng, c_w), sn = read(rng, c_w),
                                    sl = read(rng, c_w), c = read(rng, c_w), g1 = read(rng, c_w);
@@ -106,11 +106,11 @@ TEST_CASE("narrow: the exact product is the blocks' arithmetic, K = C included",
     }
 }
 
-TEST_CASE("narrow: product_keep only for (2) and (3), from 1 - COS_W to COS_W", "[golden]") {
+TEST_CASE("narrow: product_keep only for (2) and (3), from 2 - COS_W to COS_W", "[golden]") {
     const Widths w{12, 12};
-    CHECK_NOTHROW(FormulaModel(Formula::kim, w, -11));
+    CHECK_NOTHROW(FormulaModel(Formula::kim, w, -10));
     CHECK_NOTHROW(FormulaModel(Formula::ikedo, w, 12));
-    CHECK_THROWS_AS(FormulaModel(Formula::kim, w, -12), std::invalid_argument);
+    CHECK_THROWS_AS(FormulaModel(Formula::kim, w, -11), std::invalid_argument);
     CHECK_THROWS_AS(FormulaModel(Formula::ikedo, w, 13), std::invalid_argument);
     CHECK_THROWS_AS(FormulaModel(Formula::paper, w, 0), std::invalid_argument);
     CHECK_THROWS_AS(FormulaModel(Formula::product_to_sum, w, 0), std::invalid_argument);

@@ -174,8 +174,15 @@ struct Block {
     static constexpr int kLatency = Latency;
     static constexpr int kClocksPerResult = Clocks;
     static constexpr bool kCartesian = Cartesian;
+    static constexpr int kKeep = kExactProduct;  // product_keep of (2) and (3)
     using Probe =
         std::conditional_t<Cartesian, NoProbe, ProbeT<formula_lookups(F), OneProm != 0, Stages>>;
+};
+// A block of (2) or (3) with its product cos aN cos aL rounded to KEEP
+// (rtl/blocks.json: the budget-A variants of docs/accuracy.md).
+template <class B, int Keep>
+struct Narrowed : B {
+    static constexpr int kKeep = Keep;
 };
 // The fast block's STAGES, as rtl/polardot_paper_fast.v sets it.
 constexpr int kFastStages = 2;
@@ -190,7 +197,13 @@ using PaperSeq = Block<Vstudy_paper_seq_a12_c12, Formula::paper, 1, 12, 12, 6, 3
 using PaperFast = Block<Vstudy_paper_fast_a12_c12, Formula::paper, 0, 12, 12, 4 + kFastStages, 1,
                         PaperFastProbe, kFastStages>;
 using Cart = Block<Vstudy_cart_a12_c12, Formula::cartesian, 0, 12, 12, 2, 1, PolarProbe, 0, true>;
+using KimPipeA = Narrowed<Block<Vstudy_kim_pipe_a_a12_c12, Formula::kim, 0, 12, 12, 4, 1>, -1>;
+using KimSeqA = Narrowed<Block<Vstudy_kim_seq_a_a12_c12, Formula::kim, 1, 12, 12, 8, 5>, -1>;
+using IkedoPipeA = Narrowed<Block<Vstudy_ikedo_pipe_a_a12_c12, Formula::ikedo, 0, 12, 12, 4, 1>, 0>;
+using IkedoSeqA = Narrowed<Block<Vstudy_ikedo_seq_a_a12_c12, Formula::ikedo, 1, 12, 12, 7, 4>, 0>;
 using KimPipe8 = Block<Vstudy_kim_pipe_a8_c8, Formula::kim, 0, 8, 8, 4, 1>;
+using KimPipeA8 = Narrowed<Block<Vstudy_kim_pipe_a_a8_c8, Formula::kim, 0, 8, 8, 4, 1>, -1>;
+using IkedoPipeA8 = Narrowed<Block<Vstudy_ikedo_pipe_a_a8_c8, Formula::ikedo, 0, 8, 8, 4, 1>, 0>;
 using IkedoPipe8 = Block<Vstudy_ikedo_pipe_a8_c8, Formula::ikedo, 0, 8, 8, 4, 1>;
 using PtsPipe8 = Block<Vstudy_pts_pipe_a8_c8, Formula::product_to_sum, 0, 8, 8, 4, 1>;
 using PaperPipe8 = Block<Vstudy_paper_pipe_a8_c8, Formula::paper, 0, 8, 8, 4, 1>;
@@ -214,7 +227,7 @@ StudyDut<B> make_study_dut(const FormulaModel& model) {
 // of the shell, compared with the registers on every clock.
 template <class B>
 struct StudyBench {
-    FormulaModel model{B::formula, B::widths};
+    FormulaModel model{B::formula, B::widths, B::kKeep};
     StudyDut<B> dut = make_study_dut<B>(model);
     std::unique_ptr<StudyCycleModel> cycle =
         B::kCartesian ? nullptr : std::make_unique<StudyCycleModel>(model, B::kOneProm, B::kStages);
@@ -232,7 +245,8 @@ struct StudyBench {
 }  // namespace
 
 #define POLARDOT_STUDY_12 \
-    KimPipe, KimSeq, IkedoPipe, IkedoSeq, PtsPipe, PtsSeq, PaperPipe, PaperSeq, PaperFast, Cart
+    KimPipe, KimSeq, IkedoPipe, IkedoSeq, PtsPipe, PtsSeq, PaperPipe, PaperSeq, PaperFast, Cart, \
+        KimPipeA, KimSeqA, IkedoPipeA, IkedoSeqA
 
 TEMPLATE_TEST_CASE("study block: corners and 2*10^5 random, bit-exact, sustained throughput",
                    "[study][rtl]", POLARDOT_STUDY_12) {
@@ -328,7 +342,7 @@ TEMPLATE_TEST_CASE(
 
 TEMPLATE_TEST_CASE("study block: every input at 8/8 (beta_l = 0), bit-exact",
                    "[study][rtl][exhaustive]", KimPipe8, IkedoPipe8, PtsPipe8, PaperPipe8,
-                   PaperFast8) {
+                   PaperFast8, KimPipeA8, IkedoPipeA8) {
     StudyBench<TestType> b;
     auto opt = tb::seeded_options(0, "exhaustive 8/8");
     opt.measure_error = false;
@@ -360,4 +374,21 @@ TEST_CASE("the study's checker catches a block that computes another formula", "
                    random_source(Widths{12, 12}, 2000, 9), tb::seeded_options(9, "wrong model"));
     REQUIRE(r.mismatches > 0);
     REQUIRE(r.mismatches < 2000);  // most agree: the formulas differ by a few LSB
+}
+
+TEST_CASE("the narrowed blocks of (2) and (3) are not their exact formulas", "[study][rtl]") {
+    // KEEP reaches the RTL: kim_pipe_a and ikedo_pipe_a checked against the
+    // exact-product models must disagree on some vectors (and agree with
+    // their own models, the tests above).
+    const Widths w{12, 12};
+    FormulaModel kim_exact(Formula::kim, w);
+    BlockDut<Vstudy_kim_pipe_a_a12_c12, NoProbe> kim(w, false);
+    const auto rk = run_stream(kim, kim_exact, random_source(w, 20000, 11),
+                               tb::seeded_options(11, "kim_pipe_a against exact (2)"));
+    CHECK(rk.mismatches > 0);
+    FormulaModel ikedo_exact(Formula::ikedo, w);
+    BlockDut<Vstudy_ikedo_pipe_a_a12_c12, NoProbe> ikedo(w, false);
+    const auto ri = run_stream(ikedo, ikedo_exact, random_source(w, 20000, 11),
+                               tb::seeded_options(11, "ikedo_pipe_a against exact (3)"));
+    CHECK(ri.mismatches > 0);
 }

@@ -167,10 +167,19 @@ std::vector<Rejected> rejected_values() {
     both("polardot_polar", "STAGES", 0, 3);
     both("polardot_polar", "MUL_CHUNKS", 1, 4);
     both("polardot_shell", "STAGES", 0, 3);
+    // KEEP's range follows COS_W (12 here): [2 - COS_W, COS_W].
+    both("polardot_polar", "KEEP", -10, 12);
+    both("polardot_combine_kim", "KEEP", -10, 12);
+    both("polardot_combine_ikedo", "KEEP", -10, 12);
+    for (const char* top : {"polardot_combine_kim", "polardot_combine_ikedo",
+                            "polardot_combine_pts", "polardot_combine_cart", "polardot_cart"}) {
+        both(top, "STAGES", 0, 3);
+        both(top, "MUL_CHUNKS", 1, 4);
+    }
     // Values no range describes, with their messages: each FORMULA next to
     // one of the study's polar formulas (2, 3, 5, 7) that is none of them;
-    // and for every formula but (7), STAGES and MUL_CHUNKS one step above
-    // their defaults (register stages, and MUL1's slices, are (7)'s alone).
+    // and for (5) and (7), KEEP one step below COS_W (only (2) and (3)
+    // multiply a product again).
     const std::string check = " (rtl/polardot_check.v)";
     auto polar = [&](const std::string& p, const std::string& value, const Params& with,
                      const std::string& sim, const std::string& yosys) {
@@ -182,15 +191,11 @@ std::vector<Rejected> rejected_values() {
             "polardot_polar: FORMULA = " + f + " is not a polar formula of the study: 2, 3, 5 or 7",
             "polardot: FORMULA is not a polar formula of the study: 2, 3, 5 or 7");
     }
-    for (const std::string f : {"2", "3", "5"}) {
-        polar("STAGES", "1", {{"FORMULA", f}},
-              "polardot_polar: STAGES = 1 needs FORMULA 7; FORMULA = " + f +
-                  " has no register stage, STAGES at most 0",
-              "polardot: STAGES above 0 needs FORMULA 7");
-        polar("MUL_CHUNKS", "3", {{"FORMULA", f}},
-              "polardot_polar: MUL_CHUNKS = 3 needs FORMULA 7; FORMULA = " + f +
-                  " has no register stage, MUL_CHUNKS at most 2",
-              "polardot: MUL_CHUNKS above 2 needs FORMULA 7");
+    for (const std::string f : {"5", "7"}) {
+        polar("KEEP", "11", {{"FORMULA", f}},
+              "polardot_polar: KEEP = 11 needs FORMULA 2 or 3; FORMULA = " + f +
+                  " multiplies no product again, KEEP = COS_W = 12",
+              "polardot: KEEP below COS_W needs FORMULA 2 or 3");
     }
     both("polardot_combine", "STAGES", 0, 3);
     both("polardot_combine", "MUL_CHUNKS", 1, 4);
@@ -198,8 +203,8 @@ std::vector<Rejected> rejected_values() {
     both("polardot_outstage", "WIDTH", 1, 128);
     both("polardot_mul", "CHUNKS", 1, 4);
     both("polardot_mul", "REG", 0, 1);
-    both("polardot_mul", "A_W", c0 + 2, c1 + 2);
-    both("polardot_mul", "B_W", c0 + 2, c1 + 2);
+    both("polardot_mul", "A_W", c0 + 1, 2 * c1 + 2);
+    both("polardot_mul", "B_W", c0 + 1, 2 * c1 + 2);
     both("polardot_pipereg", "WIDTH", 1, 128);
     both("polardot_pipereg", "ENABLE", 0, 1);
     both("polardot_shell", "LOOKUPS", 2, 5);
@@ -483,12 +488,13 @@ TEST_CASE(
 }
 
 TEST_CASE("polardot_mul is exact in every slicing, on every operand pair (Icarus)", "[elab]") {
-    // B_W from the smallest the blocks use (COS_W = 2) up, with the widths
-    // where ceil(B_W / CHUNKS) leaves the top slice no bit (5, 6, 9 at 4
-    // slices; 4, 7 at 3); A_W = 8 at B_W = 8 for a square case.
+    // B_W from the smallest the blocks use (3: the Cartesian products at
+    // COS_W = 2) up, with the widths where ceil(B_W / CHUNKS) leaves the top
+    // slice no bit (5, 6, 9 at 4 slices; 4, 7 at 3); A_W = 8 at B_W = 8 for
+    // a square case.
     TempDir dir;
     for (const auto& [a_w, b_w] :
-         {std::pair{4, 4}, std::pair{4, 5}, std::pair{4, 6}, std::pair{4, 7}, std::pair{4, 9},
+         {std::pair{3, 3}, std::pair{4, 3}, std::pair{4, 4}, std::pair{4, 5}, std::pair{4, 6}, std::pair{4, 7}, std::pair{4, 9},
           std::pair{4, 10}, std::pair{8, 8}}) {
         for (int chunks = 1; chunks <= 4; ++chunks) {
             const std::string cmd =

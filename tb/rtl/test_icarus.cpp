@@ -34,9 +34,11 @@ struct IcarusRun {
 };
 
 // Compile the testbench for one design and run it on the vectors.
-// extra: more vvp plusargs (e.g. "+reset_clocks=5 +poison=...").
+// extra: more vvp plusargs (e.g. "+reset_clocks=5 +poison=...");
+// params: more testbench parameters (e.g. " -Ptb_polardot.KEEP=-1").
 IcarusRun run_icarus(int design, const std::vector<AngleVector>& vectors, std::uint64_t seed,
-                     int stall_in, int stall_out, const std::string& extra = "") {
+                     int stall_in, int stall_out, const std::string& extra = "",
+                     const std::string& params = "") {
     char tmpl[] = "/tmp/polardot-icarus-XXXXXX";
     const std::string dir = ::mkdtemp(tmpl);
     const std::string rtl = POLARDOT_RTL_DIR;
@@ -54,6 +56,7 @@ IcarusRun run_icarus(int design, const std::vector<AngleVector>& vectors, std::u
     }
     const std::string compile = std::string(POLARDOT_IVERILOG) + " -g2005 -s tb_polardot -o '" +
                                 dir + "/tb.vvp' -Ptb_polardot.DESIGN=" + std::to_string(design) +
+                                " " + params +
                                 " '-Ptb_polardot.PROM_FILE=\"" + rtl +
                                 "/prom/polardot_cos_a12_c12.hex\"' " + manifest::kAllFiles + " " +
                                 POLARDOT_ICARUS_TB + " > '" + dir + "/compile.log' 2>&1";
@@ -84,14 +87,14 @@ namespace {
 // clocks_per_result: the block's best sustained rate.
 template <class Model>
 void check_design(int design, const Model& golden, std::uint64_t random_vectors,
-                  double clocks_per_result) {
+                  double clocks_per_result, const std::string& params = "") {
     const Widths w{12, 12};
     const std::uint64_t seed = tb::test_seed(2024);
     auto vectors = sim::corner_vectors(w);
     for (const auto& v : sim::random_vectors(w, random_vectors, seed)) vectors.push_back(v);
     {
         CAPTURE(design, seed);
-        const IcarusRun r = run_icarus(design, vectors, seed, 20, 35);
+        const IcarusRun r = run_icarus(design, vectors, seed, 20, 35, "", params);
         INFO(r.log);
         const std::regex summary(
             R"(tb_polardot: design \d+, (\d+) vectors, (\d+) results, (\d+) clocks, (\d+) x/z, (\d+) hold errors, (\d+) of (\d+) reset clocks ready or valid)");
@@ -128,21 +131,90 @@ TEST_CASE("Icarus: pipe agrees with the golden model under stalls, no X or Z", "
     check_design(1, GoldenModel(Widths{12, 12}), 100000, 1.0);
 }
 
-TEST_CASE("Icarus: the cost study's polar blocks agree with their models under stalls",
+namespace {
+// A polar block of the manifest (top polardot_polar) as tb_polardot.v runs
+// it: its DESIGN number, its parameters beyond FORMULA and ONE_PROM as
+// -P options, its formula's model and its rate.
+struct PolarBlock {
+    std::string name;
+    int design;
+    std::string tb_params;
+    Formula formula;
+    int product_keep;
+    int clocks_per_result;
+};
+
+std::vector<PolarBlock> manifest_polar_blocks() {
+    std::vector<PolarBlock> out;
+    for (const auto& b : manifest::kBlocks) {
+        if (std::string(b.top) != "polardot_polar") continue;
+        std::istringstream in(b.params);
+        std::string kv;
+        int formula = 7, one_prom = 0, keep = kExactProduct;
+        std::string tb_params;
+        while (in >> kv) {
+            const std::string key = kv.substr(0, kv.find('='));
+            const int value = std::stoi(kv.substr(kv.find('=') + 1));
+            if (key == "FORMULA") {
+                formula = value;
+            } else if (key == "ONE_PROM") {
+                one_prom = value;
+            } else {
+                tb_params += " -Ptb_polardot." + kv;
+                if (key == "KEEP") keep = value;
+            }
+        }
+        const int index = formula == 2 ? 0 : formula == 3 ? 1 : formula == 5 ? 2 : 3;
+        const Formula f = formula == 2   ? Formula::kim
+                          : formula == 3 ? Formula::ikedo
+                          : formula == 5 ? Formula::product_to_sum
+                                         : Formula::paper;
+        out.push_back({b.name, 2 + 2 * index + one_prom, tb_params, f, keep,
+                       one_prom ? formula_lookups(f) : 1});
+    }
+    return out;
+}
+}  // namespace
+
+TEST_CASE("Icarus: every polar block of the manifest agrees with its model under stalls",
           "[icarus]") {
     const Widths w{12, 12};
-    struct Study {
+    const auto blocks = manifest_polar_blocks();
+    REQUIRE(blocks.size() >= 12);  // (2), (3) exact and narrowed, (5), (7), each pipe and seq
+    for (const PolarBlock& b : blocks) {
+        SECTION(b.name + " (design " + std::to_string(b.design) + b.tb_params + ")") {
+            check_design(b.design, FormulaModel(b.formula, w, b.product_keep), 20000,
+                         b.clocks_per_result, b.tb_params);
+        }
+    }
+    SECTION("paper_fast (design 10)") {
+        check_design(10, FormulaModel(Formula::paper, w), 20000, 1);
+    }
+}
+
+TEST_CASE("Icarus: every formula's arithmetic at every STAGES, sliced and not, is its model",
+          "[icarus]") {
+    // The points of the pipelining search (synth/cost.sh --sweep) that the
+    // manifest does not list as blocks: polardot_polar at STAGES 1 to 3 and
+    // MUL_CHUNKS 1 to 4, (2) and (3) at their budget-A KEEP, under stalls.
+    const Widths w{12, 12};
+    struct Formula_ {
         int design;
         Formula formula;
-        double clocks_per_result;
+        int keep;
     };
-    for (const Study s :
-         {Study{2, Formula::kim, 1}, Study{3, Formula::kim, 5}, Study{4, Formula::ikedo, 1},
-          Study{5, Formula::ikedo, 4}, Study{6, Formula::product_to_sum, 1},
-          Study{7, Formula::product_to_sum, 3}, Study{8, Formula::paper, 1},
-          Study{9, Formula::paper, 3}, Study{10, Formula::paper, 1}}) {
-        SECTION("design " + std::to_string(s.design) + " (" + formula_name(s.formula) + ")") {
-            check_design(s.design, FormulaModel(s.formula, w), 20000, s.clocks_per_result);
+    for (const Formula_ f : {Formula_{2, Formula::kim, -1}, Formula_{4, Formula::ikedo, 0},
+                             Formula_{6, Formula::product_to_sum, kExactProduct},
+                             Formula_{8, Formula::paper, kExactProduct}}) {
+        for (int stages = 1; stages <= 3; ++stages) {
+            for (int chunks = 1; chunks <= 4; ++chunks) {
+                std::string params = " -Ptb_polardot.STAGES=" + std::to_string(stages) +
+                                     " -Ptb_polardot.MUL_CHUNKS=" + std::to_string(chunks);
+                if (f.keep != kExactProduct) params += " -Ptb_polardot.KEEP=" + std::to_string(f.keep);
+                SECTION(std::string(formula_name(f.formula)) + params) {
+                    check_design(f.design, FormulaModel(f.formula, w, f.keep), 3000, 1, params);
+                }
+            }
         }
     }
 }
@@ -156,24 +228,21 @@ TEST_CASE(
     const Widths w{12, 12};
     const std::uint64_t seed = tb::test_seed(77);
     const std::vector<AngleVector> vectors = sim::random_vectors(w, 200, seed);
-    struct Block {
-        int design;
-        Formula formula;
-    };
-    for (const Block b :
-         {Block{0, Formula::paper}, Block{1, Formula::paper}, Block{2, Formula::kim},
-          Block{3, Formula::kim}, Block{4, Formula::ikedo}, Block{5, Formula::ikedo},
-          Block{6, Formula::product_to_sum}, Block{7, Formula::product_to_sum},
-          Block{8, Formula::paper}, Block{9, Formula::paper}, Block{10, Formula::paper}}) {
-        SECTION("design " + std::to_string(b.design)) {
-            const FormulaModel model(b.formula, w);
+    std::vector<PolarBlock> blocks = manifest_polar_blocks();
+    blocks.push_back({"fig2", 0, "", Formula::paper, kExactProduct, 3});
+    blocks.push_back({"pipe", 1, "", Formula::paper, kExactProduct, 1});
+    blocks.push_back({"paper_fast", 10, "", Formula::paper, kExactProduct, 1});
+    for (const PolarBlock& b : blocks) {
+        SECTION(b.name + " (design " + std::to_string(b.design) + b.tb_params + ")") {
+            const FormulaModel model(b.formula, w, b.product_keep);
             const AngleVector poison{1024, 0, 0, 0};  // 90 deg elevation: N.L = 0
             REQUIRE(model.dot(poison) != model.dot(vectors.front()));
             char hex[32];
             std::snprintf(hex, sizeof hex, "%03x%03x%03x%03x", poison.alpha_n, poison.beta_n,
                           poison.alpha_l, poison.beta_l);
             const IcarusRun r = run_icarus(b.design, vectors, seed, 10, 20,
-                                           std::string("+reset_clocks=5 +poison=") + hex);
+                                           std::string("+reset_clocks=5 +poison=") + hex,
+                                           b.tb_params);
             INFO(r.log);
             const std::regex summary(
                 R"(tb_polardot: design \d+, (\d+) vectors, (\d+) results, \d+ clocks, (\d+) x/z, \d+ hold errors, (\d+) of (\d+) reset clocks ready or valid)");

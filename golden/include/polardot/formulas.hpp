@@ -92,7 +92,7 @@ std::int32_t cartesian_dot(int cos_w, const CartesianVector& n, const CartesianV
 // the second multiplier is (cos_w + product_keep + 2) x (cos_w + 2) bits
 // instead of (2 cos_w + 2) x (cos_w + 2).  kExactProduct (or cos_w) keeps
 // it exact, the blocks' arithmetic today.  product_keep may be negative
-// (down to 1 - cos_w): the product then keeps fewer fraction bits than the
+// (down to 2 - cos_w, a 4-bit product): the product then keeps fewer fraction bits than the
 // cosines have.
 inline constexpr int kExactProduct = std::numeric_limits<int>::max();
 std::int32_t kim_dot(int cos_w, std::int32_t cos_n, std::int32_t cos_l, std::int32_t sin_n,
@@ -107,7 +107,7 @@ std::int32_t product_to_sum_dot(int cos_w, std::int32_t g1, std::int32_t g2, std
 
 class FormulaModel {
 public:
-    // product_keep: kExactProduct, or 1 - cos_w .. cos_w for (2) and (3) (above);
+    // product_keep: kExactProduct, or 2 - cos_w .. cos_w for (2) and (3) (above);
     // std::invalid_argument otherwise.
     FormulaModel(Formula formula, const Widths& widths, int product_keep = kExactProduct);
 

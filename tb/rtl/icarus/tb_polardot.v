@@ -18,6 +18,8 @@
 //              8/9 FORMULA=7 (the paper's); 10 polardot_paper_fast
 //   ANGLE_W    angle code width
 //   COS_W      cosine width
+//   STAGES, MUL_CHUNKS, KEEP   polardot_polar's, for DESIGN 2 to 9 (KEEP
+//              for 2 to 5 only: (2) and (3)); defaults as polardot_polar
 //   PROM_FILE  absolute path of PROM1's table
 //   MAX_N      capacity of the vector memory
 //
@@ -38,6 +40,9 @@ module tb_polardot;
   parameter integer DESIGN = 0;
   parameter integer ANGLE_W = 12;
   parameter integer COS_W = 12;
+  parameter integer STAGES = 0;
+  parameter integer MUL_CHUNKS = 2;
+  parameter integer KEEP = COS_W;
   parameter PROM_FILE = "";
   parameter integer MAX_N = 1 << 20;
 
@@ -52,6 +57,7 @@ module tb_polardot;
   always #5 clk = ~clk;
 
 `define POLARDOT_COMMA ,
+`define POLARDOT_STAGED , .STAGES(STAGES), .MUL_CHUNKS(MUL_CHUNKS)
 
 // One instance of the block under test: every block has the same pins.
 `define POLARDOT_DUT(NAME, MODULE, PARAMS) \
@@ -76,13 +82,13 @@ module tb_polardot;
       end
     end else if (DESIGN >= 2) begin : g_study
       if (DESIGN == 2 || DESIGN == 3) begin : g_kim
-        `POLARDOT_DUT(g_dut, polardot_polar, `POLARDOT_COMMA .FORMULA(2) `POLARDOT_COMMA .ONE_PROM(DESIGN - 2))
+        `POLARDOT_DUT(g_dut, polardot_polar, `POLARDOT_COMMA .FORMULA(2) `POLARDOT_COMMA .ONE_PROM(DESIGN - 2) `POLARDOT_STAGED `POLARDOT_COMMA .KEEP(KEEP))
       end else if (DESIGN == 4 || DESIGN == 5) begin : g_ikedo
-        `POLARDOT_DUT(g_dut, polardot_polar, `POLARDOT_COMMA .FORMULA(3) `POLARDOT_COMMA .ONE_PROM(DESIGN - 4))
+        `POLARDOT_DUT(g_dut, polardot_polar, `POLARDOT_COMMA .FORMULA(3) `POLARDOT_COMMA .ONE_PROM(DESIGN - 4) `POLARDOT_STAGED `POLARDOT_COMMA .KEEP(KEEP))
       end else if (DESIGN == 6 || DESIGN == 7) begin : g_pts
-        `POLARDOT_DUT(g_dut, polardot_polar, `POLARDOT_COMMA .FORMULA(5) `POLARDOT_COMMA .ONE_PROM(DESIGN - 6))
+        `POLARDOT_DUT(g_dut, polardot_polar, `POLARDOT_COMMA .FORMULA(5) `POLARDOT_COMMA .ONE_PROM(DESIGN - 6) `POLARDOT_STAGED)
       end else if (DESIGN == 8 || DESIGN == 9) begin : g_paper
-        `POLARDOT_DUT(g_dut, polardot_polar, `POLARDOT_COMMA .FORMULA(7) `POLARDOT_COMMA .ONE_PROM(DESIGN - 8))
+        `POLARDOT_DUT(g_dut, polardot_polar, `POLARDOT_COMMA .FORMULA(7) `POLARDOT_COMMA .ONE_PROM(DESIGN - 8) `POLARDOT_STAGED)
       end else begin : g_paper_fast
         `POLARDOT_DUT(g_dut, polardot_paper_fast, )
         always @(posedge clk) begin
