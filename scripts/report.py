@@ -42,6 +42,7 @@ import time
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import blocks  # noqa: E402  (scripts/blocks.py: rtl/blocks.json)
 import pages  # noqa: E402  (scripts/pages.py: the templates)
+import fairness  # noqa: E402  (scripts/fairness.py: equal accuracy, equal effort)
 import tooljson  # noqa: E402  (scripts/tooljson.py: the tools' JSON)
 from pages import write_atomic  # noqa: E402  (scripts/pages.py: temporary, fsync, rename)
 
@@ -77,6 +78,12 @@ TOOLCHAIN_COLUMNS = ("hx8k_lut4", "fmax_hx8k_mhz", "up5k_lut4", "up5k_mac16", "f
 # The pipelined block of each formula, for the comparisons across toolchains.
 PIPELINED = [("kim_pipe", "(2)"), ("ikedo_pipe", "(3)"), ("pts_pipe", "(5)"), ("paper_pipe", "(7)"),
              ("cart", "(1)")]
+
+
+# The narrowing record (make narrow, scripts/narrow.py): budget A and B of (2) and (3).
+NARROWING = os.path.join(ROOT, "docs", "narrowing.json")
+# The Pareto charts, one per device, beside the page's own chart.
+PARETO_PNG = "hardware-pareto-{device}.png"
 
 
 # cost.sh's TSV columns shown in the Cost table, with their headers.
@@ -298,6 +305,8 @@ def collect(args):
     cost, versions = read_cost(args.cost)
     cost_pypi, versions_pypi = read_cost(args.cost_pypi) if getattr(args, "cost_pypi", None) else (None, "")
     grid = fast_sweep(args.sweep) if args.sweep else None
+    sweep_all, _ = read_cost(args.sweep) if args.sweep and \
+        os.path.exists(os.path.join(args.sweep, "cost.tsv")) else (None, "")
     dirs = {"debian": args.cost, "pypi": getattr(args, "cost_pypi", None)}
     seeds_start = time.monotonic()
     spreads = {tc: {dev: spread_figures(seed_spread(d, "paper_fast", args.seeds, dev, NEXTPNR[tc],
@@ -321,6 +330,7 @@ def collect(args):
         "seed_spread": (spreads.get("debian") or {}).get("hx8k"),
         "seed_spreads": spreads, "critical_paths": paths,
         "cost_pypi": cost_pypi, "versions_pypi": versions_pypi,
+        "sweep_all": sweep_all, "narrowing": read_json(NARROWING),
         "dsp_bug_repro": read_json(getattr(args, "dsp_bug_repro", None)),
         "parts_seconds": {"cost_debian": run_seconds(args.cost),
                           "cost_pypi": run_seconds(args.cost_pypi) if getattr(args, "cost_pypi", None) else None,
@@ -336,13 +346,14 @@ def read_json(path):
         return json.load(fh)
 
 
-def draw_chart(cost, png):
-    """gnuplot writes a temporary beside the chart, renamed over it when complete."""
+def draw_atomic(draw, png):
+    """draw(temporary) writes a temporary beside the chart, renamed over it
+    when complete."""
     png = os.path.realpath(os.path.abspath(png))
     fd, tmp_png = tempfile.mkstemp(dir=os.path.dirname(png), prefix="." + os.path.basename(png) + ".tmp")
     os.close(fd)
     try:
-        chart(cost, tmp_png)
+        draw(tmp_png)
         os.chmod(tmp_png, 0o644)
         os.replace(tmp_png, png)
     finally:
@@ -350,9 +361,18 @@ def draw_chart(cost, png):
             os.unlink(tmp_png)
 
 
+def draw_chart(cost, png):
+    """The bar chart, drawn atomically."""
+    draw_atomic(lambda tmp: chart(cost, tmp), png)
+
+
 def write_report(args):
     data = collect(args)
     draw_chart(data["cost"], args.png)
+    if data.get("sweep_all"):
+        for dev in ("hx8k", "up5k"):
+            png = os.path.join(os.path.dirname(os.path.abspath(args.png)), PARETO_PNG.format(device=dev))
+            draw_atomic(lambda tmp, dev=dev: pareto_chart(data, dev, tmp), png)
     if getattr(args, "json", None):
         write_atomic(args.json, json.dumps(data, indent=2, sort_keys=True) + "\n")
     write_atomic(args.out, render_report(data))
@@ -459,6 +479,243 @@ def fast_rows(by):
              pf["fmax_hx8k_mhz"]]]
 
 
+# ------------------------------------------------------------ equal accuracy, equal effort
+def fair_rows(data):
+    """Every row the budget-A comparison draws on: the search's and the main run's."""
+    return list(data.get("sweep_all") or []) + list(data["cost"])
+
+
+def fair_points(data, device):
+    return fairness.formula_points(fair_rows(data), blocks.load(), device)
+
+
+def _narrow_worst(entry, keep, width):
+    for t in entry.get("tried", []):
+        if t["keep"] == keep:
+            return t["sweeps"][width]["worst"]
+    return None
+
+
+def budget_rows(data):
+    """Each formula at budget A (its exact worst + 0.5 LSB) and budget B
+    (2.0 LSB): the arithmetic, its worst error at 8/8 (exhaustive) and
+    12/12 (random), and the block of the comparison."""
+    nar = data.get("narrowing") or {}
+    acc = accuracy_by(data)
+    m = blocks.load()
+    groups = fairness.budget_a_blocks(m)
+    margin, budget_b = nar.get("budget_a_margin", 0.5), nar.get("budget_b", 2.0)
+    rows = []
+    for f in data["formulas"]:
+        name = f["name"]
+        e8, r12 = acc.get((name, "exhaustive")), acc.get((name, "random"))
+        exact = "%s / %s" % ("%.2f" % e8["worst"] if e8 else "-", "%.2f" % r12["worst"] if r12 else "-")
+        g = groups.get(name)
+        blks = ", ".join([g["sweep"]] + g["one_prom"]) if g else "-"
+        n = (nar.get("formulas") or {}).get(name)
+        if n:
+            k = n["budget_a"]
+            cw = 12
+            other = cw + 1 if name == "kim" else cw + 2
+            a = ("KEEP = %d: cos aN cos aL rounded to x 2^-%d, second multiplier %d x %d "
+                 "instead of %d x %d; worst %.2f / %.2f" %
+                 (k, cw + k, cw + k + 2, other, 2 * cw + 2, other,
+                  _narrow_worst(n, k, "8/8"), _narrow_worst(n, k, "12/12")))
+            b = ("KEEP = %d" % n["budget_b"] if n["budget_b"] is not None else
+                 "not reachable: the exact arithmetic is above it")
+        else:
+            worst = max(x["worst"] for x in (e8, r12) if x) if (e8 or r12) else None
+            a = "exact (no product is multiplied again; the one rounding is the last)"
+            b = ("exact" if worst is not None and worst <= budget_b + 1e-9 else
+                 "not reachable: the exact arithmetic is above it")
+        rows.append([f["equation"] + " " + name, exact, "+%.1f" % margin, a, b, blks])
+    return rows
+
+
+def search_rows(data):
+    """The pipelining search, every formula: HX8K Fmax (MHz) / LUT4 at each
+    STAGES x MUL_CHUNKS, the pick in bold."""
+    rows_all = data.get("sweep_all")
+    if not rows_all:
+        return None
+    m = blocks.load()
+    by = {r["config"]: r for r in rows_all}
+    out = []
+    for b in blocks.sweep_blocks(m):
+        pick = fairness.best_of_search(rows_all, b)
+        for st in range(4):
+            cells = []
+            for ch in range(1, 5):
+                r = by.get("%s_s%dm%d" % (b, st, ch))
+                if not r:
+                    cells.append("-")
+                    continue
+                cell = "%s / %s" % (r["fmax_hx8k_mhz"], r["hx8k_lut4"])
+                if pick and (pick["stages"], pick["chunks"]) == (st, ch):
+                    cell = "**%s**" % cell
+                cells.append(cell)
+            label = fairness.LABELS[m["blocks"][b]["formula"]]
+            out.append(["%s %s" % (label, b) if st == 0 else "", "STAGES=%d" % st] + cells)
+    return out
+
+
+def pick_rows(data):
+    """Each formula's pick of the search, on both devices."""
+    rows_all = data.get("sweep_all")
+    if not rows_all:
+        return None
+    m = blocks.load()
+    out = []
+    for b in blocks.sweep_blocks(m):
+        pick = fairness.best_of_search(rows_all, b)
+        if not pick:
+            continue
+        r = pick["row"]
+        up = fairness.point(r, "up5k")
+        up_words = "-" if up is None else "%.1f (%s%s)" % (
+            up["fmax"], up["source"], ", an upper bound" if up["upper_bound"] else "")
+        out.append([fairness.LABELS[m["blocks"][b]["formula"]], r["config"],
+                    "STAGES=%d MUL_CHUNKS=%d" % (pick["stages"], pick["chunks"]),
+                    r["hx8k_lut4"], r["hx8k_ram40"], r["fmax_hx8k_mhz"], r["up5k_lut4"],
+                    r["up5k_mac16"], r["up5k_ram40"], up_words])
+    return out
+
+
+def fair_comparisons(data):
+    """device -> cost measure -> fairness.comparison()."""
+    out = {}
+    for dev in ("hx8k", "up5k"):
+        pts = fair_points(data, dev)
+        out[dev] = {c: fairness.comparison(pts, c) for c in ("lut", "luteq")}
+    return out
+
+
+COST_NAMES = {"lut": "LUT4", "luteq": "LUT + EBR + DSP (in LUT4)"}
+
+
+def compare_rows(data):
+    """Per device and cost measure: at the highest rate every formula
+    reaches, each formula's cheapest block and its cost against (7)'s; and
+    the cheapest block at any rate."""
+    comps = fair_comparisons(data)
+    out = []
+    for dev, by_cost in comps.items():
+        for cost, c in by_cost.items():
+            if not c:
+                continue
+            cells = []
+            for f in ("cart", "kim", "ikedo", "pts"):
+                x = c["formulas"].get(f)
+                cells.append("-" if not x else "%s: %.0f (%.2fx); cheapest %s: %.0f (%.2fx)" % (
+                    x["at_rate"]["config"], x["at_rate"][cost], x["ratio_at_rate"],
+                    x["cheapest"]["config"], x["cheapest"][cost], x["ratio_cheapest"]))
+            p, q = c["paper_at_rate"], c["paper_cheapest"]
+            out.append([fairness.DEVICES[dev]["name"], COST_NAMES[cost], "%.1f" % c["rate"],
+                        "%s: %.0f; cheapest %s: %.0f" % (p["config"], p[cost], q["config"], q[cost])]
+                       + cells)
+    return out
+
+
+def fair_words(data):
+    """The verdict at equal accuracy and equal effort, computed: per device,
+    where (7) wins and by how much against (1), (2), (3) and (5), and what
+    that means for the paper's multiplier-to-adder argument."""
+    comps = fair_comparisons(data)
+    if not any(c.get("lut") for c in comps.values()):
+        return None
+    out = []
+    ratios = []
+    for dev, by_cost in comps.items():
+        c, e = by_cost.get("lut"), by_cost.get("luteq")
+        if not c:
+            continue
+        name = fairness.DEVICES[dev]["name"]
+        won, lost = [], []
+        for f in ("cart", "kim", "ikedo", "pts"):
+            x = c["formulas"].get(f)
+            if not x:
+                continue
+            y = e["formulas"].get(f) if e else None
+            r, ry = x["ratio_at_rate"], (y["ratio_at_rate"] if y else None)
+            ratios.append(r)
+            words = "%s %.2f times (7)'s LUT4%s" % (
+                fairness.LABELS[f], r, ", %.2f times in LUT + EBR + DSP" % ry if ry else "")
+            (won if r > 1.005 and (ry is None or ry > 1.005) else lost).append(words)
+        head = ("(7) is the cheapest formula" if not lost else
+                "(7) is not the cheapest formula in every measure")
+        low = [c["formulas"][f]["ratio_cheapest"] for f in c["formulas"]]
+        out.append(
+            "**%s, at equal accuracy and equal effort.** At %.1f million results per second, "
+            "the highest rate every formula reaches (each at budget A, each with the same "
+            "pipelining search), %s: the cheapest block of each other formula at that rate takes "
+            "%s.%s  At any rate (the one-PROM blocks included) the cheapest blocks take %.2f to "
+            "%.2f times (7)'s cheapest LUT4 (%s, %.0f)." % (
+                name, c["rate"], head, "; ".join(won) if won else "no more than (7)",
+                ("  Against (7) it is not more: " + "; ".join(lost) + ".") if lost else "",
+                min(low), max(low), c["paper_cheapest"]["config"], c["paper_cheapest"]["lut"]))
+    if ratios:
+        out.append(
+            "**The paper's %d against %d.** Its argument prices a multiplier at %.0f adders.  At "
+            "equal accuracy and equal effort the other formulas' blocks cost %.2f to %.2f times "
+            "(7)'s LUT4 on these devices: the multiplier (7) saves is a part of each block, beside "
+            "the tables, the registers, the adders and the handshakes every form needs, and the "
+            "ratio the paper's argument suggests is not what a block costs." % (
+                PAPER_MULTIPLIER_ELEMENTS, PAPER_ADDER_ELEMENTS, data_ratio(), min(ratios),
+                max(ratios)))
+    return out
+
+
+def pareto_chart(data, device, png):
+    """Cost (LUT4; LUT + EBR + DSP) against million results per second on one
+    device: every budget-A point of each formula, its Pareto front joined."""
+    pts = fair_points(data, device)
+    if not any(pts.values()):
+        return False
+    name = fairness.DEVICES[device]["name"]
+    colours = {"cart": "#999933", "kim": "#cc6677", "ikedo": "#aa4499", "pts": "#44aa99",
+               "paper": "#4477aa"}
+    with tempfile.TemporaryDirectory() as d:
+        plots = {"lut": [], "luteq": []}
+        for cost in plots:
+            for f, p in pts.items():
+                if not p:
+                    continue
+                allf = os.path.join(d, "%s-%s-all.dat" % (f, cost))
+                frontf = os.path.join(d, "%s-%s-front.dat" % (f, cost))
+                with open(allf, "w") as fh:
+                    for q in p:
+                        fh.write("%g %g\n" % (q["rate"], q[cost]))
+                with open(frontf, "w") as fh:
+                    for q in fairness.pareto(p, cost):
+                        fh.write("%g %g\n" % (q["rate"], q[cost]))
+                lbl = fairness.LABELS[f]
+                plots[cost].append('"%s" using 1:2 with points pt 7 ps 0.6 lc rgb "%s" notitle' %
+                                   (allf, colours[f]))
+                plots[cost].append('"%s" using 1:2 with linespoints lw 2 pt 7 ps 1.0 lc rgb "%s" '
+                                   'title "%s %s"' % (frontf, colours[f], lbl, f))
+        gp = os.path.join(d, "pareto.gp")
+        dsp_note = (" (icetime's DSP-timed Fmax where it has one, else nextpnr's)"
+                    if device == "up5k" else "")
+        with open(gp, "w") as fh:
+            fh.write(f"""set terminal pngcairo size 1200,520 font "DejaVu Sans,10"
+set output "{png}"
+set termoption noenhanced
+set multiplot layout 1,2 title "{name}: cost against throughput, each formula at budget A over the same pipelining search (ANGLE_W = COS_W = 12)"
+set grid
+set key top left
+set xlabel "million results per second{dsp_note}"
+set ylabel "SB_LUT4"
+set title "LUT4"
+plot {", ".join(plots["lut"])}
+set ylabel "LUT4 + SB_RAM40_4K + SB_MAC16, in LUT4 by the part's proportions"
+set title "LUT + EBR + DSP"
+plot {", ".join(plots["luteq"])}
+unset multiplot
+""")
+        subprocess.run(["gnuplot", gp], check=True)
+    return True
+
+
 def render_report(data):
     """docs/hardware.md from the report's data (scripts/templates/hardware.md.j2)."""
     m = blocks.load()
@@ -487,6 +744,11 @@ def render_report(data):
                      ["ratio", f"{mva['m12']['gates'] / max(mva['a12']['gates'], 1):.1f}",
                       f"{mva['m12']['lut'] / max(mva['a12']['lut'], 1):.1f}", "-"]],
         "conclusions": conclusions(data),
+        "budget_rows": budget_rows(data), "search_rows": search_rows(data),
+        "pick_rows": pick_rows(data), "compare_rows": compare_rows(data) if data.get("sweep_all") else None,
+        "fair_words": fair_words(data) if data.get("sweep_all") else None,
+        "pareto": {dev: PARETO_PNG.format(device=dev) for dev in ("hx8k", "up5k")}
+        if data.get("sweep_all") else None,
     }
     return pages.render("hardware.md.j2", **ctx)
 

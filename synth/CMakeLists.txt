@@ -36,3 +36,14 @@ add_test(NAME report.pypi_toolchain_paper_fast
                  --out ${report_dir}/cost-pypi)
 set_tests_properties(report.pypi_toolchain_paper_fast PROPERTIES TIMEOUT 900 LABELS long
                      FIXTURES_REQUIRED pypi_venv)
+
+# The 2^36 records (docs/verify-exhaustive-<design>.json) hold for the RTL as
+# it is: the block's netlist at the record's commit and now are the same
+# (synth/same-logic.sh).  Skipped, saying so, in a clone without that commit.
+foreach(design fig2 pipe)
+  add_test(NAME verify.record_${design}_holds_for_this_rtl
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/same-logic.sh --record
+                   ${PROJECT_SOURCE_DIR}/docs/verify-exhaustive-${design}.json ${design})
+  set_tests_properties(verify.record_${design}_holds_for_this_rtl PROPERTIES TIMEOUT 300
+                       SKIP_RETURN_CODE 77)
+endforeach()

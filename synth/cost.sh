@@ -23,6 +23,8 @@
 #            nextpnr 0.4 times no path through an SB_MAC16 (its ports
 #            count as register ports, whatever the DSP's registers), so a
 #            UP5K Fmax with SB_MAC16 leaves the multiplier out; notes says so.
+#            A block mapped to more SB_MAC16 than the UP5K's 8 is not placed
+#            there (its UP5K Fmax is "-", notes: up5k:does-not-fit-MAC16xN).
 #
 #   synth/cost.sh [--out DIR] [--only CONFIG]... [--sweep] [--no-pnr] [--sim]
 #                 [--jobs N] [--toolchain debian|pypi] [--rtl DIR] [--seed N]
@@ -187,6 +189,17 @@ config() {
 }
 for c in "${configs[@]}"; do config "$c" || exit 2; done
 
+# chvalue N: an integer parameter value as chparam takes it; a negative one
+# (KEEP = -1) as a 32-bit signed constant, which chparam decodes and "-1"
+# it does not.
+chvalue() {
+  case "$1" in
+    -[0-9]*) printf "32'sh%08x" $(( $1 & 0xffffffff )) ;;
+    *) printf '%s' "$1" ;;
+  esac
+}
+up5k_mac16_max=8  # SB_MAC16 of the iCE40 UP5K
+
 # cells STAT WHICH REGEX: the sum of the cells whose type matches REGEX in
 # the `stat` section WHICH: block (the block's module), harness, or total.
 # celllist STAT: "SECTION TYPE COUNT" per cell line of a `stat` report, in
@@ -232,7 +245,7 @@ run() {
   local problems="$base.problems"
   : >"$problems"
   local f chp="" mac=""
-  for f in $params; do chp+=" -set ${f%=*} ${f#*=}"; mac+=",.${f%=*}(${f#*=})"; done
+  for f in $params; do chp+=" -set ${f%=*} $(chvalue "${f#*=}")"; mac+=",.${f%=*}(${f#*=})"; done
   local defs="-DPOLARDOT_BLOCK=$top"
   [ -z "$mac" ] || defs+=" -DPOLARDOT_BLOCK_PARAMS=$mac"
   local top_chp="-set COS_W $cos_w"
@@ -336,7 +349,12 @@ run() {
   # c. place and route
   local f_hx="-" f_up="-" r_hx="-" r_up="-" f_it="-"
   if [ "$pnr" = 1 ]; then
-    for dev in hx8k up5k; do
+    # the UP5K has 8 SB_MAC16: a block mapped to more does not fit there
+    local devs="hx8k up5k" fits=1
+    if [ "${mac16[up5k]}" -gt "$up5k_mac16_max" ]; then
+      devs=hx8k fits=0; notes+="${notes:+,}up5k:does-not-fit-MAC16x${mac16[up5k]}"
+    fi
+    for dev in $devs; do
       local pkg=ct256; [ "$dev" = up5k ] && pkg=sg48
       if ! "$nextpnr" "--$dev" --package "$pkg" --json "$base.$dev.json" --asc "$base.$dev.asc" \
           --pcf-allow-unconstrained --timing-allow-fail --freq 100 --seed "$seed" \
@@ -354,19 +372,22 @@ run() {
       fi
     done
     # the UP5K again, by icetime with the DSPs modelled (scripts/dsp_timing.py)
-    if ! python3 "$root/scripts/dsp_timing.py" "$base.up5k.asc" >"$base.up5k.icetime.json" \
+    if [ "$fits" = 0 ]; then
+      :
+    elif ! python3 "$root/scripts/dsp_timing.py" "$base.up5k.asc" >"$base.up5k.icetime.json" \
         2>"$base.up5k.icetime.err"; then
       echo "$name: icetime failed, see $base.up5k.icetime.err" >>"$problems"; return 1
-    fi
-    local it_untimed
-    read -r f_it it_untimed < <(python3 -c 'import json, sys
+    else
+      local it_untimed
+      read -r f_it it_untimed < <(python3 -c 'import json, sys
 d = json.load(open(sys.argv[1]))
 print(d["dsp_timed"]["fmax_mhz"], len(d["untimed"]))' "$base.up5k.icetime.json")
-    if [ "$it_untimed" -gt 0 ]; then
-      f_it="-"; notes+="${notes:+,}up5k:icetime-untimed-MAC16x$it_untimed"
+      if [ "$it_untimed" -gt 0 ]; then
+        f_it="-"; notes+="${notes:+,}up5k:icetime-untimed-MAC16x$it_untimed"
+      fi
     fi
     r_hx=$(awk -v f="$f_hx" -v c="$cpr" 'BEGIN { printf "%.2f", f / c }')
-    r_up=$(awk -v f="$f_up" -v c="$cpr" 'BEGIN { printf "%.2f", f / c }')
+    [ "$fits" = 0 ] || r_up=$(awk -v f="$f_up" -v c="$cpr" 'BEGIN { printf "%.2f", f / c }')
   fi
 
   local p="${shown% }"; p="${p// /,}"

@@ -33,27 +33,21 @@ struct IcarusRun {
     std::vector<std::int32_t> results;
 };
 
-// Compile the testbench for one design and run it on the vectors.
+// Compile the testbench for one design and run it on the vectors, given as
+// the hex words of tb_polardot.v's +vectors file.
 // extra: more vvp plusargs (e.g. "+reset_clocks=5 +poison=...");
 // params: more testbench parameters (e.g. " -Ptb_polardot.KEEP=-1").
-IcarusRun run_icarus(int design, const std::vector<AngleVector>& vectors, std::uint64_t seed,
-                     int stall_in, int stall_out, const std::string& extra = "",
-                     const std::string& params = "") {
+IcarusRun run_icarus_words(int design, const std::vector<std::string>& words, std::uint64_t seed,
+                           int stall_in, int stall_out, const std::string& extra = "",
+                           const std::string& params = "") {
     char tmpl[] = "/tmp/polardot-icarus-XXXXXX";
     const std::string dir = ::mkdtemp(tmpl);
     const std::string rtl = POLARDOT_RTL_DIR;
     {
         std::ofstream hex(dir + "/vectors.hex");
-        char word[32];
-        for (const auto& v : vectors) {
-            const unsigned long long w = (static_cast<unsigned long long>(v.alpha_n) << 36) |
-                                         (static_cast<unsigned long long>(v.beta_n) << 24) |
-                                         (static_cast<unsigned long long>(v.alpha_l) << 12) |
-                                         v.beta_l;
-            std::snprintf(word, sizeof word, "%012llx\n", w);
-            hex << word;
-        }
+        for (const auto& w : words) hex << w << "\n";
     }
+    const std::size_t count = words.size();
     const std::string compile = std::string(POLARDOT_IVERILOG) + " -g2005 -s tb_polardot -o '" +
                                 dir + "/tb.vvp' -Ptb_polardot.DESIGN=" + std::to_string(design) +
                                 " " + params +
@@ -68,7 +62,7 @@ IcarusRun run_icarus(int design, const std::vector<AngleVector>& vectors, std::u
     }
     const std::string simulate =
         std::string(POLARDOT_VVP) + " -n '" + dir + "/tb.vvp' +vectors=" + dir +
-        "/vectors.hex +results=" + dir + "/results.txt +n=" + std::to_string(vectors.size()) +
+        "/vectors.hex +results=" + dir + "/results.txt +n=" + std::to_string(count) +
         " +seed=" + std::to_string(seed) + " +stall_in=" + std::to_string(stall_in) +
         " +stall_out=" + std::to_string(stall_out) + " " + extra + " > '" + dir + "/run.log' 2>&1";
     tb::run_shell(simulate);
@@ -80,9 +74,49 @@ IcarusRun run_icarus(int design, const std::vector<AngleVector>& vectors, std::u
     return r;
 }
 
+// The angle vectors of the polar blocks as {alpha_n, beta_n, alpha_l, beta_l}.
+IcarusRun run_icarus(int design, const std::vector<AngleVector>& vectors, std::uint64_t seed,
+                     int stall_in, int stall_out, const std::string& extra = "",
+                     const std::string& params = "") {
+    std::vector<std::string> words;
+    char word[32];
+    for (const auto& v : vectors) {
+        const unsigned long long w = (static_cast<unsigned long long>(v.alpha_n) << 36) |
+                                     (static_cast<unsigned long long>(v.beta_n) << 24) |
+                                     (static_cast<unsigned long long>(v.alpha_l) << 12) | v.beta_l;
+        std::snprintf(word, sizeof word, "%012llx", w);
+        words.push_back(word);
+    }
+    return run_icarus_words(design, words, seed, stall_in, stall_out, extra, params);
+}
+
 }  // namespace
 
 namespace {
+// tb_polardot.v's DESIGN of polardot_cart, whose vectors are components.
+constexpr int kCartDesign = 11;
+
+// The Cartesian block's input words {nx, ny, nz, lx, ly, lz} of the angle
+// vectors, from the components FormulaModel::cartesian() gives (the same
+// the expected results are computed from), COS_W + 1 = 13 bits each.
+std::vector<std::string> cart_words(const std::vector<AngleVector>& vectors) {
+    const FormulaModel m(Formula::cartesian, Widths{12, 12});
+    std::vector<std::string> words;
+    char word[32];
+    for (const auto& v : vectors) {
+        const CartesianVector n = m.cartesian(v.alpha_n, v.beta_n);
+        const CartesianVector l = m.cartesian(v.alpha_l, v.beta_l);
+        unsigned __int128 w = 0;
+        for (const std::int32_t c : {n.x, n.y, n.z, l.x, l.y, l.z}) {
+            w = (w << 13) | (static_cast<std::uint32_t>(c) & 0x1fffU);
+        }
+        std::snprintf(word, sizeof word, "%04llx%016llx", static_cast<unsigned long long>(w >> 64),
+                      static_cast<unsigned long long>(w));
+        words.push_back(word);
+    }
+    return words;
+}
+
 // design: DESIGN of tb_polardot.v; expected: the block's bit-exact model;
 // clocks_per_result: the block's best sustained rate.
 template <class Model>
@@ -94,7 +128,10 @@ void check_design(int design, const Model& golden, std::uint64_t random_vectors,
     for (const auto& v : sim::random_vectors(w, random_vectors, seed)) vectors.push_back(v);
     {
         CAPTURE(design, seed);
-        const IcarusRun r = run_icarus(design, vectors, seed, 20, 35, "", params);
+        const IcarusRun r = design == kCartDesign
+                                ? run_icarus_words(design, cart_words(vectors), seed, 20, 35, "",
+                                                   params)
+                                : run_icarus(design, vectors, seed, 20, 35, "", params);
         INFO(r.log);
         const std::regex summary(
             R"(tb_polardot: design \d+, (\d+) vectors, (\d+) results, (\d+) clocks, (\d+) x/z, (\d+) hold errors, (\d+) of (\d+) reset clocks ready or valid)");
@@ -215,6 +252,20 @@ TEST_CASE("Icarus: every formula's arithmetic at every STAGES, sliced and not, i
                     check_design(f.design, FormulaModel(f.formula, w, f.keep), 3000, 1, params);
                 }
             }
+        }
+    }
+}
+
+TEST_CASE("Icarus: the Cartesian block at every STAGES and MUL_CHUNKS is formula (1)'s model",
+          "[icarus]") {
+    // polardot_cart's points of the pipelining search, under stalls.
+    const FormulaModel model(Formula::cartesian, Widths{12, 12});
+    SECTION("STAGES=0") { check_design(kCartDesign, model, 3000, 1); }
+    for (int stages = 1; stages <= 3; ++stages) {
+        for (int chunks = 1; chunks <= 4; ++chunks) {
+            const std::string params = " -Ptb_polardot.STAGES=" + std::to_string(stages) +
+                                       " -Ptb_polardot.MUL_CHUNKS=" + std::to_string(chunks);
+            SECTION("cart" + params) { check_design(kCartDesign, model, 3000, 1, params); }
         }
     }
 }

@@ -15,16 +15,20 @@
 //   DESIGN     0: polardot_fig2, 1: polardot_pipe, and the cost study's
 //              blocks, polardot_polar at ONE_PROM=0/1: 2/3 FORMULA=2 (Kim),
 //              4/5 FORMULA=3 (Ikedo), 6/7 FORMULA=5 (product to sum),
-//              8/9 FORMULA=7 (the paper's); 10 polardot_paper_fast
+//              8/9 FORMULA=7 (the paper's); 10 polardot_paper_fast;
+//              11 polardot_cart (formula (1)): its vectors are the six
+//              components {nx, ny, nz, lx, ly, lz}, COS_W+1 bits each
 //   ANGLE_W    angle code width
 //   COS_W      cosine width
 //   STAGES, MUL_CHUNKS, KEEP   polardot_polar's, for DESIGN 2 to 9 (KEEP
-//              for 2 to 5 only: (2) and (3)); defaults as polardot_polar
+//              for 2 to 5 only: (2) and (3)), and STAGES and MUL_CHUNKS of
+//              polardot_cart for 11; defaults as polardot_polar
 //   PROM_FILE  absolute path of PROM1's table
 //   MAX_N      capacity of the vector memory
 //
 // Plusargs (set with vvp)
 //   +vectors=FILE   one hex word per vector: {alpha_n, beta_n, alpha_l, beta_l}
+//                   (DESIGN 11: {nx, ny, nz, lx, ly, lz})
 //   +results=FILE   written: one signed decimal dot_code per line, in order
 //   +n=N            number of vectors
 //   +seed=S         seed of $random for the stall patterns
@@ -50,7 +54,11 @@ module tb_polardot;
   reg rst_n = 1'b1;  // falls at time 1, before the first edge
   reg in_valid = 1'b0;
   reg out_ready = 1'b0;
-  reg [ANGLE_W-1:0] alpha_n = 0, beta_n = 0, alpha_l = 0, beta_l = 0;
+  localparam integer CW = COS_W + 1;  // one Cartesian component
+  localparam integer VEC_W = (DESIGN == 11) ? 6 * CW : 4 * ANGLE_W;  // one vector word
+  reg [VEC_W-1:0] vec = 0;  // the vector on the input pins
+  wire [ANGLE_W-1:0] alpha_n = vec[3*ANGLE_W+:ANGLE_W], beta_n = vec[2*ANGLE_W+:ANGLE_W];
+  wire [ANGLE_W-1:0] alpha_l = vec[ANGLE_W+:ANGLE_W], beta_l = vec[0+:ANGLE_W];
   wire in_ready, out_valid;
   wire signed [COS_W+1:0] dot;
 
@@ -80,7 +88,7 @@ module tb_polardot;
                   g_dut.u_dut.rg567_valid_q, g_dut.u_dut.out_valid_q, g_dut.u_dut.dot_q);
         end
       end
-    end else if (DESIGN >= 2) begin : g_study
+    end else if (DESIGN >= 2 && DESIGN <= 10) begin : g_study
       if (DESIGN == 2 || DESIGN == 3) begin : g_kim
         `POLARDOT_DUT(g_dut, polardot_polar, `POLARDOT_COMMA .FORMULA(2) `POLARDOT_COMMA .ONE_PROM(DESIGN - 2) `POLARDOT_STAGED `POLARDOT_COMMA .KEEP(KEEP))
       end else if (DESIGN == 4 || DESIGN == 5) begin : g_ikedo
@@ -105,6 +113,14 @@ module tb_polardot;
           end
         end
       end
+    end else if (DESIGN == 11) begin : g_cart
+      polardot_cart #(
+          .COS_W(COS_W), .STAGES(STAGES), .MUL_CHUNKS(MUL_CHUNKS)
+      ) u_dut (
+          .clk_i(clk), .rst_ni(rst_n), .in_valid_i(in_valid), .in_ready_o(in_ready),
+          .nx_i(vec[5*CW+:CW]), .ny_i(vec[4*CW+:CW]), .nz_i(vec[3*CW+:CW]),
+          .lx_i(vec[2*CW+:CW]), .ly_i(vec[CW+:CW]), .lz_i(vec[0+:CW]),
+          .out_valid_o(out_valid), .out_ready_i(out_ready), .dot_o(dot));
     end else begin : g_pipe
       `POLARDOT_DUT(g_dut, polardot_pipe, )
       always @(posedge clk) begin
@@ -118,12 +134,12 @@ module tb_polardot;
     end
   endgenerate
 
-  reg [4*ANGLE_W-1:0] vectors[0:MAX_N-1];
+  reg [VEC_W-1:0] vectors[0:MAX_N-1];
   reg [8*512-1:0] vectors_file, results_file, trace_file;
   integer n, seed, stall_in, stall_out, fd;
   integer sent = 0, received = 0, clocks = 0, xz_clocks = 0, held_errors = 0;
   integer reset_clocks, reset_seen = 0, reset_errors = 0;
-  reg [4*ANGLE_W-1:0] poison;
+  reg [VEC_W-1:0] poison;
   reg last_held = 1'b0;
   reg signed [COS_W+1:0] last_dot = 0;
 
@@ -143,7 +159,7 @@ module tb_polardot;
     if (!$value$plusargs("stall_out=%d", stall_out)) stall_out = 0;
     if (!$value$plusargs("reset_clocks=%d", reset_clocks)) reset_clocks = 2;
     if ($value$plusargs("poison=%h", poison)) begin
-      {alpha_n, beta_n, alpha_l, beta_l} = poison;
+      vec = poison;
       in_valid = 1'b1;
     end
     $readmemh(vectors_file, vectors, 0, n - 1);
@@ -165,7 +181,7 @@ module tb_polardot;
       if (in_valid && in_ready) sent = sent + 1;
       if (!(in_valid && !in_ready)) begin
         if (sent < n && !chance(stall_in)) begin
-          {alpha_n, beta_n, alpha_l, beta_l} <= vectors[sent];
+          vec <= vectors[sent];
           in_valid <= 1'b1;
         end else begin
           in_valid <= 1'b0;
