@@ -153,17 +153,20 @@ render: build
 	python3 scripts/docs.py write --build $(BUILD) --only render-summary --only render-caption
 
 # The cost study (docs/hardware.md): synth/cost.sh on every block with place
-# and route, with Debian's toolchain and again with PyPI's (the venv), then
-# the accuracy sweeps, the operation counts, paper_fast over ten nextpnr
-# seeds per toolchain and device, and the chart; the run's data in
-# docs/hardware.json (report.py --render-from rewrites the page from it).
+# and route, with Debian's toolchain and again with PyPI's (the venv), the
+# pipelining search of every formula with each, then the accuracy sweeps,
+# the operation counts, paper_fast over ten nextpnr seeds per toolchain and
+# device, and the charts; the run's data in docs/hardware.json (report.py
+# --render-from rewrites the page from it).
 report: build venv
 	bash synth/cost.sh --out $(BUILD)/cost --jobs $(JOBS)
 	bash synth/cost.sh --toolchain pypi --out $(BUILD)/cost-pypi --jobs $(JOBS)
 	bash synth/cost.sh --sweep --out $(BUILD)/cost-sweep --jobs $(JOBS)
+	bash synth/cost.sh --sweep --toolchain pypi --out $(BUILD)/cost-sweep-pypi --jobs $(JOBS)
 	bash synth/dsp-bug-repro.sh --out $(BUILD)/dsp-bug-repro >$(BUILD)/dsp-bug-repro.json
 	python3 scripts/report.py --build $(BUILD) --cost $(BUILD)/cost --cost-pypi $(BUILD)/cost-pypi \
-	  --sweep $(BUILD)/cost-sweep --dsp-bug-repro $(BUILD)/dsp-bug-repro.json --jobs $(JOBS) \
+	  --sweep $(BUILD)/cost-sweep --sweep-pypi $(BUILD)/cost-sweep-pypi \
+	  --dsp-bug-repro $(BUILD)/dsp-bug-repro.json --jobs $(JOBS) \
 	  --out docs/hardware.md --png docs/hardware.png --json docs/hardware.json
 	python3 scripts/docs.py write --build $(BUILD) --only cost-summary
 

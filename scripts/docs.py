@@ -367,7 +367,7 @@ def gen_cost_summary(ctx):
     with open(path) as f:
         text = f.read()
     by, acc = report.parse_report(text)
-    return report.readme_summary(by, acc, report.parse_toolchains(text))
+    return report.readme_summary(by, acc, report.parse_toolchains(text), report.parse_fair(text))
 
 
 def gen_bench_summary(ctx):

@@ -287,6 +287,20 @@ def run_minutes(versions, now):
     return None if start is None else round((now - start).total_seconds() / 60, 1)
 
 
+def earliest_versions(dirs):
+    """The versions.txt, of the cost.sh runs in dirs, that started first (the
+    run's start), or None."""
+    found = []
+    for d in dirs:
+        path = os.path.join(d, "versions.txt") if d else None
+        if path and os.path.exists(path):
+            with open(path) as fh:
+                text = fh.read()
+            if cost_start(text):
+                found.append((cost_start(text), text))
+    return min(found)[1] if found else None
+
+
 def run_seconds(cost_dir):
     """Seconds one synth/cost.sh run took: from its start to its cost.tsv,
     written last; None when either is missing."""
@@ -307,6 +321,9 @@ def collect(args):
     grid = fast_sweep(args.sweep) if args.sweep else None
     sweep_all, _ = read_cost(args.sweep) if args.sweep and \
         os.path.exists(os.path.join(args.sweep, "cost.tsv")) else (None, "")
+    sweep_pypi = getattr(args, "sweep_pypi", None)
+    sweep_all_pypi, _ = read_cost(sweep_pypi) if sweep_pypi and \
+        os.path.exists(os.path.join(sweep_pypi, "cost.tsv")) else (None, "")
     dirs = {"debian": args.cost, "pypi": getattr(args, "cost_pypi", None)}
     seeds_start = time.monotonic()
     spreads = {tc: {dev: spread_figures(seed_spread(d, "paper_fast", args.seeds, dev, NEXTPNR[tc],
@@ -320,7 +337,8 @@ def collect(args):
     now = datetime.datetime.now(datetime.timezone.utc)
     return {
         "date": now.strftime("%Y-%m-%d %H:%M UTC"),
-        "minutes": run_minutes(versions, now),
+        "minutes": run_minutes(earliest_versions(
+            [args.cost, getattr(args, "cost_pypi", None), args.sweep, sweep_pypi]) or versions, now),
         "quick": bool(args.quick), "versions": versions or run(["yosys", "-V"]).strip(),
         "formulas": fl, "accuracy": acc, "n_random": n_random,
         "operations": rtl_operations(fl), "mult_vs_add": multiplier_vs_adder(),
@@ -330,11 +348,12 @@ def collect(args):
         "seed_spread": (spreads.get("debian") or {}).get("hx8k"),
         "seed_spreads": spreads, "critical_paths": paths,
         "cost_pypi": cost_pypi, "versions_pypi": versions_pypi,
-        "sweep_all": sweep_all, "narrowing": read_json(NARROWING),
+        "sweep_all": sweep_all, "sweep_all_pypi": sweep_all_pypi, "narrowing": read_json(NARROWING),
         "dsp_bug_repro": read_json(getattr(args, "dsp_bug_repro", None)),
         "parts_seconds": {"cost_debian": run_seconds(args.cost),
                           "cost_pypi": run_seconds(args.cost_pypi) if getattr(args, "cost_pypi", None) else None,
                           "sweep": run_seconds(args.sweep) if args.sweep else None,
+                          "sweep_pypi": run_seconds(sweep_pypi) if sweep_pypi else None,
                           "seeds": seeds_seconds if args.seeds else None},
     }
 
@@ -369,7 +388,7 @@ def draw_chart(cost, png):
 def write_report(args):
     data = collect(args)
     draw_chart(data["cost"], args.png)
-    if data.get("sweep_all"):
+    if fair_toolchains(data):
         for dev in ("hx8k", "up5k"):
             png = os.path.join(os.path.dirname(os.path.abspath(args.png)), PARETO_PNG.format(device=dev))
             draw_atomic(lambda tmp, dev=dev: pareto_chart(data, dev, tmp), png)
@@ -480,13 +499,24 @@ def fast_rows(by):
 
 
 # ------------------------------------------------------------ equal accuracy, equal effort
-def fair_rows(data):
-    """Every row the budget-A comparison draws on: the search's and the main run's."""
-    return list(data.get("sweep_all") or []) + list(data["cost"])
+FAIR_SOURCES = {"debian": ("sweep_all", "cost"), "pypi": ("sweep_all_pypi", "cost_pypi")}
 
 
-def fair_points(data, device):
-    return fairness.formula_points(fair_rows(data), blocks.load(), device)
+def fair_rows(data, tc="debian"):
+    """Every row the budget-A comparison draws on with one toolchain: the
+    search's and the main run's."""
+    sweep, cost = FAIR_SOURCES[tc]
+    if not data.get(sweep):
+        return None
+    return list(data[sweep]) + list(data.get(cost) or [])
+
+
+def fair_toolchains(data):
+    return [tc for tc in FAIR_SOURCES if fair_rows(data, tc)]
+
+
+def fair_points(data, device, tc="debian"):
+    return fairness.formula_points(fair_rows(data, tc) or [], blocks.load(), device)
 
 
 def _narrow_worst(entry, keep, width):
@@ -559,9 +589,9 @@ def search_rows(data):
     return out
 
 
-def pick_rows(data):
-    """Each formula's pick of the search, on both devices."""
-    rows_all = data.get("sweep_all")
+def pick_rows(data, tc="debian"):
+    """Each formula's pick of the search (the toolchain's own), on both devices."""
+    rows_all = data.get(FAIR_SOURCES[tc][0])
     if not rows_all:
         return None
     m = blocks.load()
@@ -581,11 +611,11 @@ def pick_rows(data):
     return out
 
 
-def fair_comparisons(data):
-    """device -> cost measure -> fairness.comparison()."""
+def fair_comparisons(data, tc="debian"):
+    """device -> cost measure -> fairness.comparison(), with one toolchain."""
     out = {}
     for dev in ("hx8k", "up5k"):
-        pts = fair_points(data, dev)
+        pts = fair_points(data, dev, tc)
         out[dev] = {c: fairness.comparison(pts, c) for c in ("lut", "luteq")}
     return out
 
@@ -594,124 +624,161 @@ COST_NAMES = {"lut": "LUT4", "luteq": "LUT + EBR + DSP (in LUT4)"}
 
 
 def compare_rows(data):
-    """Per device and cost measure: at the highest rate every formula
-    reaches, each formula's cheapest block and its cost against (7)'s; and
-    the cheapest block at any rate."""
-    comps = fair_comparisons(data)
+    """Per toolchain, device and cost measure: at the highest rate every
+    formula reaches, each formula's cheapest block and its cost against
+    (7)'s; and the cheapest block at any rate."""
     out = []
-    for dev, by_cost in comps.items():
-        for cost, c in by_cost.items():
-            if not c:
-                continue
-            cells = []
-            for f in ("cart", "kim", "ikedo", "pts"):
-                x = c["formulas"].get(f)
-                cells.append("-" if not x else "%s: %.0f (%.2fx); cheapest %s: %.0f (%.2fx)" % (
-                    x["at_rate"]["config"], x["at_rate"][cost], x["ratio_at_rate"],
-                    x["cheapest"]["config"], x["cheapest"][cost], x["ratio_cheapest"]))
-            p, q = c["paper_at_rate"], c["paper_cheapest"]
-            out.append([fairness.DEVICES[dev]["name"], COST_NAMES[cost], "%.1f" % c["rate"],
-                        "%s: %.0f; cheapest %s: %.0f" % (p["config"], p[cost], q["config"], q[cost])]
-                       + cells)
+    for tc in fair_toolchains(data):
+        for dev, by_cost in fair_comparisons(data, tc).items():
+            for cost, c in by_cost.items():
+                if not c:
+                    continue
+                cells = []
+                for f in ("cart", "kim", "ikedo", "pts"):
+                    x = c["formulas"].get(f)
+                    cells.append("-" if not x else "%s: %.0f (%.2fx); cheapest %s: %.0f (%.2fx)" % (
+                        x["at_rate"]["config"], x["at_rate"][cost], x["ratio_at_rate"],
+                        x["cheapest"]["config"], x["cheapest"][cost], x["ratio_cheapest"]))
+                p, q = c["paper_at_rate"], c["paper_cheapest"]
+                out.append([TOOLCHAIN_NAMES[tc], fairness.DEVICES[dev]["name"], COST_NAMES[cost],
+                            "%.1f" % c["rate"],
+                            "%s: %.0f; cheapest %s: %.0f" % (p["config"], p[cost], q["config"], q[cost])]
+                           + cells)
     return out
 
 
-def fair_words(data):
-    """The verdict at equal accuracy and equal effort, computed: per device,
-    where (7) wins and by how much against (1), (2), (3) and (5), and what
-    that means for the paper's multiplier-to-adder argument."""
-    comps = fair_comparisons(data)
-    if not any(c.get("lut") for c in comps.values()):
-        return None
-    out = []
-    ratios = []
-    for dev, by_cost in comps.items():
-        c, e = by_cost.get("lut"), by_cost.get("luteq")
-        if not c:
+# Within this share of (7)'s cost a formula ties with it.
+TIE = 0.05
+
+
+def _measure_words(comp, cost):
+    """One cost measure at the common rate: the formulas (7) beats, ties
+    and loses to, with the ratios, in words; and whether it beats all."""
+    wins, ties, loses = [], [], []
+    for f in ("cart", "kim", "ikedo", "pts"):
+        x = comp["formulas"].get(f)
+        if not x:
             continue
-        name = fairness.DEVICES[dev]["name"]
-        won, lost = [], []
-        for f in ("cart", "kim", "ikedo", "pts"):
-            x = c["formulas"].get(f)
-            if not x:
+        r = x["ratio_at_rate"]
+        item = "%s (%.2f times)" % (fairness.LABELS[f], r)
+        (wins if r > 1 + TIE else loses if r < 1 - TIE else ties).append(item)
+    parts = []
+    if wins:
+        parts.append("is cheaper than " + ", ".join(wins))
+    if ties:
+        parts.append("ties with " + ", ".join(ties))
+    if loses:
+        parts.append("loses to " + ", ".join(loses))
+    if len(parts) > 1:
+        parts[-1] = "and " + parts[-1]
+    return "(7) " + "; ".join(parts), not loses and not ties
+
+
+def _fair_device_words(tc, dev, c, e):
+    """One device and toolchain: where (7) wins, ties and loses, by how much
+    (the others' cost as a multiple of (7)'s), in each measure."""
+    name = fairness.DEVICES[dev]["name"]
+    lut_words, lut_all = _measure_words(c, "lut")
+    eq_words, eq_all = _measure_words(e, "luteq") if e else ("", False)
+    p = c["paper_at_rate"]
+    bound = any(q.get("upper_bound") for f in c["formulas"].values()
+                for q in (f["at_rate"],)) or p.get("upper_bound")
+    text = ("**%s, %s's tools, at equal accuracy and equal effort.** At %.1f million results per "
+            "second, the highest rate every formula reaches (each at budget A, each through the "
+            "same pipelining search; (7)'s cheapest block there is %s), by LUT4 %s; by LUT + EBR + "
+            "DSP %s.%s" % (
+                name, TOOLCHAIN_NAMES[tc], c["rate"], p["config"], lut_words, eq_words,
+                "  Some of these rates are nextpnr's, which leaves the SB_MAC16 paths out: upper "
+                "bounds." if bound else ""))
+    ratios = {"lut": [x["ratio_at_rate"] for x in c["formulas"].values()],
+              "luteq": [x["ratio_at_rate"] for x in e["formulas"].values()] if e else []}
+    return text, ratios, lut_all and eq_all
+
+
+def fair_words(data):
+    """The verdict at equal accuracy and equal effort, computed: per device
+    and toolchain, where (7) wins, ties and loses and by how much against
+    (1), (2), (3) and (5); whether that holds under both toolchains; and
+    what it means for the paper's multiplier-to-adder argument."""
+    out, ratios, wins = [], {"lut": [], "luteq": []}, {}
+    for tc in fair_toolchains(data):
+        for dev, by_cost in fair_comparisons(data, tc).items():
+            c, e = by_cost.get("lut"), by_cost.get("luteq")
+            if not c:
                 continue
-            y = e["formulas"].get(f) if e else None
-            r, ry = x["ratio_at_rate"], (y["ratio_at_rate"] if y else None)
-            ratios.append(r)
-            words = "%s %.2f times (7)'s LUT4%s" % (
-                fairness.LABELS[f], r, ", %.2f times in LUT + EBR + DSP" % ry if ry else "")
-            (won if r > 1.005 and (ry is None or ry > 1.005) else lost).append(words)
-        head = ("(7) is the cheapest formula" if not lost else
-                "(7) is not the cheapest formula in every measure")
-        low = [c["formulas"][f]["ratio_cheapest"] for f in c["formulas"]]
-        out.append(
-            "**%s, at equal accuracy and equal effort.** At %.1f million results per second, "
-            "the highest rate every formula reaches (each at budget A, each with the same "
-            "pipelining search), %s: the cheapest block of each other formula at that rate takes "
-            "%s.%s  At any rate (the one-PROM blocks included) the cheapest blocks take %.2f to "
-            "%.2f times (7)'s cheapest LUT4 (%s, %.0f)." % (
-                name, c["rate"], head, "; ".join(won) if won else "no more than (7)",
-                ("  Against (7) it is not more: " + "; ".join(lost) + ".") if lost else "",
-                min(low), max(low), c["paper_cheapest"]["config"], c["paper_cheapest"]["lut"]))
-    if ratios:
-        out.append(
-            "**The paper's %d against %d.** Its argument prices a multiplier at %.0f adders.  At "
-            "equal accuracy and equal effort the other formulas' blocks cost %.2f to %.2f times "
-            "(7)'s LUT4 on these devices: the multiplier (7) saves is a part of each block, beside "
-            "the tables, the registers, the adders and the handshakes every form needs, and the "
-            "ratio the paper's argument suggests is not what a block costs." % (
-                PAPER_MULTIPLIER_ELEMENTS, PAPER_ADDER_ELEMENTS, data_ratio(), min(ratios),
-                max(ratios)))
+            text, r, won = _fair_device_words(tc, dev, c, e)
+            out.append(text)
+            for k in ratios:
+                ratios[k] += r[k]
+            wins[(tc, dev)] = won
+    if not out:
+        return None
+    for dev in ("hx8k", "up5k"):
+        both = [wins[(tc, d)] for tc, d in wins if d == dev]
+        if not both:
+            continue
+        n = len(both)
+        out.append("On the %s, that (7) is the cheapest of the five in both measures at equal "
+                   "accuracy and effort %s." % (
+                       fairness.DEVICES[dev]["name"],
+                       ("holds under both toolchains" if n > 1 else "holds") if all(both) else
+                       ("holds under neither toolchain" if n > 1 else "does not hold")
+                       if not any(both) else "holds under one toolchain only"))
+    out.append(
+        "**The paper's %d against %d.** Its argument prices a multiplier at %.0f adders.  At equal "
+        "accuracy and equal effort the other formulas' blocks take %.2f to %.2f times (7)'s LUT4 "
+        "and %.2f to %.2f times its LUT + EBR + DSP on these devices: the multipliers (7) saves "
+        "are only a part of each block, beside the tables, the registers, the adders and the "
+        "handshakes every form needs, and a DSP block or a block RAM moves cost between the "
+        "measures." % (
+            PAPER_MULTIPLIER_ELEMENTS, PAPER_ADDER_ELEMENTS, data_ratio(), min(ratios["lut"]),
+            max(ratios["lut"]), min(ratios["luteq"] or [0]), max(ratios["luteq"] or [0])))
     return out
 
 
 def pareto_chart(data, device, png):
     """Cost (LUT4; LUT + EBR + DSP) against million results per second on one
-    device: every budget-A point of each formula, its Pareto front joined."""
-    pts = fair_points(data, device)
-    if not any(pts.values()):
+    device: every budget-A point of each formula, its Pareto front joined;
+    one row of panels per toolchain."""
+    tcs = fair_toolchains(data)
+    if not tcs:
         return False
     name = fairness.DEVICES[device]["name"]
     colours = {"cart": "#999933", "kim": "#cc6677", "ikedo": "#aa4499", "pts": "#44aa99",
                "paper": "#4477aa"}
+    dsp_note = (" (icetime's DSP-timed Fmax where it has one, else nextpnr's)"
+                if device == "up5k" else "")
     with tempfile.TemporaryDirectory() as d:
-        plots = {"lut": [], "luteq": []}
-        for cost in plots:
-            for f, p in pts.items():
-                if not p:
-                    continue
-                allf = os.path.join(d, "%s-%s-all.dat" % (f, cost))
-                frontf = os.path.join(d, "%s-%s-front.dat" % (f, cost))
-                with open(allf, "w") as fh:
-                    for q in p:
-                        fh.write("%g %g\n" % (q["rate"], q[cost]))
-                with open(frontf, "w") as fh:
-                    for q in fairness.pareto(p, cost):
-                        fh.write("%g %g\n" % (q["rate"], q[cost]))
-                lbl = fairness.LABELS[f]
-                plots[cost].append('"%s" using 1:2 with points pt 7 ps 0.6 lc rgb "%s" notitle' %
-                                   (allf, colours[f]))
-                plots[cost].append('"%s" using 1:2 with linespoints lw 2 pt 7 ps 1.0 lc rgb "%s" '
-                                   'title "%s %s"' % (frontf, colours[f], lbl, f))
+        panels = []
+        for tc in tcs:
+            pts = fair_points(data, device, tc)
+            for cost, title in (("lut", "LUT4"), ("luteq", "LUT + EBR + DSP, in LUT4")):
+                plots = []
+                for f, p in pts.items():
+                    if not p:
+                        continue
+                    allf = os.path.join(d, "%s-%s-%s-all.dat" % (tc, f, cost))
+                    frontf = os.path.join(d, "%s-%s-%s-front.dat" % (tc, f, cost))
+                    with open(allf, "w") as fh:
+                        fh.writelines("%g %g\n" % (q["rate"], q[cost]) for q in p)
+                    with open(frontf, "w") as fh:
+                        fh.writelines("%g %g\n" % (q["rate"], q[cost]) for q in fairness.pareto(p, cost))
+                    plots.append('"%s" using 1:2 with points pt 7 ps 0.5 lc rgb "%s" notitle' %
+                                 (allf, colours[f]))
+                    plots.append('"%s" using 1:2 with linespoints lw 2 pt 7 ps 0.9 lc rgb "%s" '
+                                 'title "%s %s"' % (frontf, colours[f], fairness.LABELS[f], f))
+                panels.append('set title "%s, %s\'s tools"\nset ylabel "%s"\nplot %s' %
+                              (title, TOOLCHAIN_NAMES[tc], title, ", ".join(plots)))
         gp = os.path.join(d, "pareto.gp")
-        dsp_note = (" (icetime's DSP-timed Fmax where it has one, else nextpnr's)"
-                    if device == "up5k" else "")
         with open(gp, "w") as fh:
-            fh.write(f"""set terminal pngcairo size 1200,520 font "DejaVu Sans,10"
+            fh.write(f"""set terminal pngcairo size 1200,{440 * len(tcs) + 40} font "DejaVu Sans,10"
 set output "{png}"
 set termoption noenhanced
-set multiplot layout 1,2 title "{name}: cost against throughput, each formula at budget A over the same pipelining search (ANGLE_W = COS_W = 12)"
+set multiplot layout {len(tcs)},2 title "{name}: cost against throughput, each formula at budget A over the same pipelining search (ANGLE_W = COS_W = 12)"
 set grid
 set key top left
 set xlabel "million results per second{dsp_note}"
-set ylabel "SB_LUT4"
-set title "LUT4"
-plot {", ".join(plots["lut"])}
-set ylabel "LUT4 + SB_RAM40_4K + SB_MAC16, in LUT4 by the part's proportions"
-set title "LUT + EBR + DSP"
-plot {", ".join(plots["luteq"])}
-unset multiplot
-""")
+""" + "\n".join(panels) + "\nunset multiplot\n")
         subprocess.run(["gnuplot", gp], check=True)
     return True
 
@@ -746,6 +813,7 @@ def render_report(data):
         "conclusions": conclusions(data),
         "budget_rows": budget_rows(data), "search_rows": search_rows(data),
         "pick_rows": pick_rows(data), "compare_rows": compare_rows(data) if data.get("sweep_all") else None,
+        "pick_rows_pypi": pick_rows(data, "pypi"),
         "fair_words": fair_words(data) if data.get("sweep_all") else None,
         "pareto": {dev: PARETO_PNG.format(device=dev) for dev in ("hx8k", "up5k")}
         if data.get("sweep_all") else None,
@@ -851,7 +919,8 @@ def goal_words(data):
 
 
 PART_NAMES = [("cost_debian", "synth/cost.sh with Debian's tools"),
-              ("cost_pypi", "with PyPI's"), ("sweep", "the fast block's search (--sweep)"),
+              ("cost_pypi", "with PyPI's"), ("sweep", "the pipelining search (--sweep)"),
+              ("sweep_pypi", "the search with PyPI's"),
               ("seeds", "paper_fast over the nextpnr seeds")]
 
 
@@ -1241,7 +1310,19 @@ README_ROWS = [("kim_pipe", ""), ("ikedo_pipe", " corrected"), ("pts_pipe", ""),
                ("paper_fast", ", pipelined, latency %d" % LATENCY["paper_fast"]), ("cart", "")]
 
 
-def readme_summary(by, acc, toolchains=None):
+def parse_fair(text):
+    """The computed verdict of a written docs/hardware.md's "Equal accuracy,
+    equal effort" section: its "On the ... holds" and "The paper's ..."
+    paragraphs, for the README."""
+    part = text.split("## Equal accuracy, equal effort", 1)
+    if len(part) < 2:
+        return []
+    body = part[1].split("\n## ", 1)[0]
+    return [p.strip() for p in body.split("\n\n")
+            if p.startswith("On the ") or p.startswith("**The paper's")]
+
+
+def readme_summary(by, acc, toolchains=None, fair=None):
     """The README's summary of docs/hardware.md (its generated block
     cost-summary, scripts/templates/cost-summary.md.j2): one result per clock
     on the HX8K, each block's logic, block RAM, Fmax and worst error, and the
@@ -1274,7 +1355,7 @@ def readme_summary(by, acc, toolchains=None):
         tie=abs(lut["pts_pipe"] - lut["paper_pipe"]) / lut["paper_pipe"] * 100,
         fewer_or_more="fewer" if lut["pts_pipe"] < lut["paper_pipe"] else "more",
         same_bits="which gives the same bits" if same else "whose bits differ in this run",
-        up=up, pypi=pypi, verdict=summary_verdict(by, lut, up))
+        up=up, pypi=pypi, verdict=summary_verdict(by, lut, up), fair=fair or [])
 
 
 def summary_verdict(by, lut, up):
@@ -1374,6 +1455,7 @@ def main():
     ap.add_argument("--sweep", help="cost.sh --sweep output directory (the fast block search)")
     ap.add_argument("--seeds", type=int, default=10,
                     help="nextpnr seeds for the fast block's Fmax spread (0: none)")
+    ap.add_argument("--sweep-pypi", help="cost.sh --sweep --toolchain pypi output directory")
     ap.add_argument("--cost-pypi", help="cost.sh --toolchain pypi output directory (the second toolchain)")
     ap.add_argument("--dsp-bug-repro", metavar="JSON",
                     help="synth/dsp-bug-repro.sh's output: does ice40_dsp still miscompile the old multiplier")

@@ -255,3 +255,29 @@ def test_the_goal_words_name_what_missed():
         for s in devs.values():
             s["at_goal"] = s["seeds"]
     assert report.goal_words(d).startswith("**The Fmax goal is met**")
+
+
+def _sweep_row(config, lut, fmax, cpr=1, ram=3, mac=0):
+    return {"config": config, "clocks_per_result": str(cpr), "hx8k_lut4": str(lut),
+            "hx8k_ram40": str(ram), "fmax_hx8k_mhz": str(fmax), "up5k_lut4": str(lut),
+            "up5k_ram40": str(ram), "up5k_mac16": str(mac), "fmax_up5k_mhz": str(fmax / 2),
+            "fmax_up5k_icetime_mhz": "-"}
+
+
+def test_the_equal_effort_verdict_follows_the_numbers():
+    # (7) at 100 MHz for 500 LUTs; (1) as cheap in LUTs but without block RAM,
+    # (2), (3) dearer; (5) within 5 %: the words must say wins, ties and loses.
+    rows = [_sweep_row("paper_pipe_s0m1", 520, 60), _sweep_row("paper_pipe_s2m4", 500, 100),
+            _sweep_row("pts_pipe_s2m4", 510, 100), _sweep_row("kim_pipe_a_s3m2", 1000, 90, ram=5),
+            _sweep_row("ikedo_pipe_a_s3m2", 800, 95, ram=4), _sweep_row("cart_s2m2", 700, 120, ram=0)]
+    data = {"sweep_all": rows, "cost": [_sweep_row("paper_seq", 450, 100, cpr=3, ram=1)]}
+    words = report.fair_words(data)
+    hx = words[0]
+    assert hx.startswith("**HX8K, Debian's tools")
+    assert "At 90.0 million results per second" in hx  # Kim's best is the common rate
+    assert "by LUT4 (7) is cheaper than (1) (1.40 times), (2) (2.00 times), (3) (1.60 times); and ties with (5) (1.02 times)" in hx
+    assert "loses to (1)" in hx.split("by LUT + EBR + DSP", 1)[1]  # no block RAM: 700 < 500 + 3 x 240
+    assert any("On the HX8K" in w and "does not hold" in w for w in words)
+    assert words[-1].startswith("**The paper's 11998 against 540.**")
+    # a formula with no point at all: no verdict is made up
+    assert report.fair_words({"sweep_all": rows[:2], "cost": []}) is None
