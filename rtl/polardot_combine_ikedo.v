@@ -83,17 +83,13 @@ module polardot_combine_ikedo #(
 
   wire signed [2*COS_W+1:0] mul_c = cn_i * cl_i;  // 2 COS_W + 2 bits, x 2^-2COS_W
   wire signed [   MC_W-1:0] mul_c_k;  // MC_W bits, x 2^-MC_F
-  generate
-    if (K >= COS_W) begin : g_exact
-      assign mul_c_k = mul_c;  // MC_W = 2 COS_W + 2 bits, x 2^-2COS_W
-    end else begin : g_round
-      localparam integer DROP = COS_W - K;  // fraction bits rounded away, >= 1
-      localparam [2*COS_W+2:0] HALF_DROP = {{(2 * COS_W + 2) {1'b0}}, 1'b1} << (DROP - 1);  // 2^(DROP - 1): 1/2 LSB of MUL_C as kept
-      wire signed [2*COS_W+2:0] mul_c_half = $signed({mul_c[2*COS_W+1], mul_c}) + $signed(HALF_DROP);  // 2 COS_W + 3 bits, x 2^-2COS_W
-      assign mul_c_k = mul_c_half[DROP+MC_W-1:DROP];  // MC_W bits, x 2^-MC_F (arithmetic shift)
-      wire unused_ok = &{1'b0, mul_c_half[2*COS_W+2:DROP+MC_W], mul_c_half[DROP-1:0]};
-    end
-  endgenerate
+  polardot_narrow #(
+      .IN_W(2 * COS_W + 2),
+      .DROP(COS_W - K)
+  ) u_narrow (
+      .d_i(mul_c),
+      .q_o(mul_c_k)
+  );
   wire signed [COS_W+1:0] sum_c = c_i - ONE;  // COS_W + 2 bits, x 2^-COS_W, in [-2, 0]
 
   // Boundary 1: between the multipliers (STAGES >= 1).
