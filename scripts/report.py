@@ -611,6 +611,33 @@ def pick_rows(data, tc="debian"):
     return out
 
 
+def paper_fast_params():
+    """STAGES and MUL_CHUNKS as rtl/polardot_paper_fast.v fixes them."""
+    with open(os.path.join(RTL, "polardot_paper_fast.v")) as fh:
+        text = fh.read()
+    got = dict(re.findall(r"localparam integer (STAGES|MUL_CHUNKS) = (\d+);", text))
+    return int(got["STAGES"]), int(got["MUL_CHUNKS"])
+
+
+def pick_vs_fast_words(data):
+    """Whether the search's pick for (7) is paper_fast's configuration."""
+    rows_all = data.get("sweep_all")
+    pick = fairness.best_of_search(rows_all, "paper_pipe") if rows_all else None
+    if not pick:
+        return ""
+    st, ch = paper_fast_params()
+    if (pick["stages"], pick["chunks"]) == (st, ch):
+        return "For (7) the pick is paper_fast's configuration (STAGES=%d, MUL_CHUNKS=%d)." % (st, ch)
+    by = {r["config"]: r for r in rows_all}
+    fast = by.get("paper_pipe_s%dm%d" % (st, ch))
+    return ("For (7) this run's pick (STAGES=%d, MUL_CHUNKS=%d, %s MHz) is not paper_fast's "
+            "configuration (STAGES=%d, MUL_CHUNKS=%d, %s MHz here), chosen from an earlier search "
+            "on earlier RTL; nextpnr's seeds move such close points past each other "
+            "(paper_fast's spread below).  The comparison takes each formula's pick, (7)'s "
+            "included." % (pick["stages"], pick["chunks"], pick["row"]["fmax_hx8k_mhz"], st, ch,
+                           fast["fmax_hx8k_mhz"] if fast else "-"))
+
+
 def fair_comparisons(data, tc="debian"):
     """device -> cost measure -> fairness.comparison(), with one toolchain."""
     out = {}
@@ -813,7 +840,7 @@ def render_report(data):
         "conclusions": conclusions(data),
         "budget_rows": budget_rows(data), "search_rows": search_rows(data),
         "pick_rows": pick_rows(data), "compare_rows": compare_rows(data) if data.get("sweep_all") else None,
-        "pick_rows_pypi": pick_rows(data, "pypi"),
+        "pick_rows_pypi": pick_rows(data, "pypi"), "pick_vs_fast": pick_vs_fast_words(data),
         "fair_words": fair_words(data) if data.get("sweep_all") else None,
         "pareto": {dev: PARETO_PNG.format(device=dev) for dev in ("hx8k", "up5k")}
         if data.get("sweep_all") else None,
