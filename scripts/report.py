@@ -804,6 +804,8 @@ set termoption noenhanced
 set multiplot layout {len(tcs)},2 title "{name}: cost against throughput, each formula at budget A over the same pipelining search (ANGLE_W = COS_W = 12)"
 set grid
 set key top left
+set xrange [0:*]
+set yrange [0:*]
 set xlabel "million results per second{dsp_note}"
 """ + "\n".join(panels) + "\nunset multiplot\n")
         subprocess.run(["gnuplot", gp], check=True)
@@ -1339,14 +1341,16 @@ README_ROWS = [("kim_pipe", ""), ("ikedo_pipe", " corrected"), ("pts_pipe", ""),
 
 def parse_fair(text):
     """The computed verdict of a written docs/hardware.md's "Equal accuracy,
-    equal effort" section: its "On the ... holds" and "The paper's ..."
-    paragraphs, for the README."""
+    equal effort" section, for the README: its HX8K paragraphs (where (7)
+    wins, ties and loses, by how much), its "On the ... holds" lines and
+    "The paper's ..." paragraph."""
     part = text.split("## Equal accuracy, equal effort", 1)
     if len(part) < 2:
         return []
     body = part[1].split("\n## ", 1)[0]
     return [p.strip() for p in body.split("\n\n")
-            if p.startswith("On the ") or p.startswith("**The paper's")]
+            if p.startswith("**HX8K, ") or p.startswith("On the ") or
+            p.startswith("**The paper's")]
 
 
 def readme_summary(by, acc, toolchains=None, fair=None):
