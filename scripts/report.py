@@ -1197,11 +1197,30 @@ def conclusions(data):
     fast = fast_words(data)
     if fast:
         out.append(fast)
-    for words in (goal_words(data), toolchain_words(data)):
+    for words in (goal_words(data), toolchain_words(data), fair_summary_words(data)):
         if words:
             out.append(words)
     out.append(multiplier_words(data))
     return out
+
+
+def fair_summary_words(data):
+    """The equal-accuracy, equal-effort verdict in one bullet: per toolchain
+    on the HX8K, where (7) wins, ties and loses in each measure."""
+    said = []
+    for tc in fair_toolchains(data):
+        comp = fair_comparisons(data, tc)["hx8k"]
+        if not comp.get("lut") or not comp.get("luteq"):
+            continue
+        lut, _ = _measure_words(comp["lut"], "lut")
+        eq, _ = _measure_words(comp["luteq"], "luteq")
+        said.append("with %s's tools, at %.1f million results per second, by LUT4 %s; by LUT + "
+                    "EBR + DSP %s" % (TOOLCHAIN_NAMES[tc], comp["lut"]["rate"], lut, eq))
+    if not said:
+        return None
+    return ("**At equal accuracy and equal effort** (each formula at budget A, each through the "
+            "same pipelining search; the section of that name above) on the HX8K: " +
+            "; and ".join(said) + ".  The bullets above compare the exact forms unpipelined.")
 
 
 def fast_sweep(sweep_dir):

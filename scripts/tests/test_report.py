@@ -117,8 +117,8 @@ def bullets(data):
 def test_the_verdicts_of_the_committed_run():
     text = bullets(saved())
     assert "**Where (7) wins: against (2) and (3).**" in text
-    assert "holds, by 2.0 to 2.6 times in LUTs, not by the 22 of" in text
-    assert "**Against (5).**" in text and "both in favour of (7)" in text
+    assert "holds, by 2.0 to 2.5 times in LUTs, not by the 22 of" in text
+    assert "**Where it ties: (5).**" in text and "both in favour of (7)" in text
     assert "so (7) uses less logic and more memory" in text
     assert "the Cartesian form is the cheaper block" in text
     assert "for a third of the throughput" in text
@@ -133,7 +133,7 @@ def test_wins_and_the_claim_follow_the_luts():
     assert "Where (7) wins" not in text and "(7) is not the cheapest" in text
     assert "does not hold" in text  # (2) now takes fewer LUTs than (7)
     d = with_cost(saved(), "ikedo_pipe", hx8k_lut4=1100)
-    assert "holds only narrowly, by 1.2 to 2.6 times" in bullets(d)
+    assert "holds only narrowly, by 1.2 to 2.5 times" in bullets(d)
 
 
 def test_the_tie_follows_the_luts():
@@ -173,7 +173,7 @@ def test_accuracy_words_follow_the_sweeps():
 
 
 def test_the_up5k_figure_is_the_range_of_the_table():
-    assert "the polar blocks' nextpnr figure (40 to 43 MHz)" in committed()
+    assert "the polar blocks' nextpnr figure (38 to 45 MHz)" in committed()
     d = saved()
     for r in d["cost"]:
         if r["config"] != "cart":
