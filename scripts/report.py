@@ -318,7 +318,6 @@ def collect(args):
     acc, n_random = accuracy(args.build, args.quick, [f["name"] for f in fl])
     cost, versions = read_cost(args.cost)
     cost_pypi, versions_pypi = read_cost(args.cost_pypi) if getattr(args, "cost_pypi", None) else (None, "")
-    grid = fast_sweep(args.sweep) if args.sweep else None
     sweep_all, _ = read_cost(args.sweep) if args.sweep and \
         os.path.exists(os.path.join(args.sweep, "cost.tsv")) else (None, "")
     sweep_pypi = getattr(args, "sweep_pypi", None)
@@ -343,8 +342,6 @@ def collect(args):
         "formulas": fl, "accuracy": acc, "n_random": n_random,
         "operations": rtl_operations(fl), "mult_vs_add": multiplier_vs_adder(),
         "cost": cost, "png": os.path.basename(args.png),
-        "sweep": None if grid is None else
-        {"%d,%d" % k: r["fmax_hx8k_mhz"] for k, r in sorted(grid.items())},
         "seed_spread": (spreads.get("debian") or {}).get("hx8k"),
         "seed_spreads": spreads, "critical_paths": paths,
         "cost_pypi": cost_pypi, "versions_pypi": versions_pypi,
@@ -477,15 +474,6 @@ def up5k_polar_fmax(data, m):
         return "not placed in this run"
     lo, hi = round(min(f)), round(max(f))
     return "about %d MHz" % lo if lo == hi else "%d to %d MHz" % (lo, hi)
-
-
-def sweep_rows(data):
-    if not data["sweep"]:
-        return None
-    rows = []
-    for st in range(0, 4):
-        rows.append([f"STAGES={st}"] + [data["sweep"].get("%d,%d" % (st, ch), "") for ch in range(1, 5)])
-    return rows
 
 
 def fast_rows(by):
@@ -831,7 +819,7 @@ def render_report(data):
         "dsp_words": dsp_timing_words(data), "tc_names": TOOLCHAIN_NAMES,
         "dsp_bug": dsp_bug_words(data), "parts": parts_words(data),
         "random_exp": len(str(data["n_random"])) - 1,
-        "sweep_rows": sweep_rows(data), "spread": data.get("seed_spread"),
+        "spread": data.get("seed_spread"),
         "fast_rows": fast_rows(by), "fmax_target": FMAX_TARGET_MHZ,
         "paper_ratio": PAPER_MULTIPLIER_ELEMENTS / PAPER_ADDER_ELEMENTS,
         "paper_elements": (PAPER_MULTIPLIER_ELEMENTS, PAPER_ADDER_ELEMENTS),
@@ -1221,21 +1209,6 @@ def fair_summary_words(data):
     return ("**At equal accuracy and equal effort** (each formula at budget A, each through the "
             "same pipelining search; the section of that name above) on the HX8K: " +
             "; and ".join(said) + ".  The bullets above compare the exact forms unpipelined.")
-
-
-def fast_sweep(sweep_dir):
-    """Fmax of polardot_polar at FORMULA 7 over STAGES and MUL_CHUNKS (cost.sh --sweep)."""
-    path = os.path.join(sweep_dir, "cost.tsv")
-    if not os.path.exists(path):
-        return None
-    with open(path) as fh:
-        rows = list(csv.DictReader(fh, delimiter="\t"))
-    grid = {}
-    for r in rows:
-        m = re.match(r"paper_s(\d)m(\d)", r["config"])
-        if m:
-            grid[(int(m.group(1)), int(m.group(2)))] = r
-    return grid
 
 
 def last_fmax(text):
