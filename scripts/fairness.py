@@ -168,39 +168,3 @@ def comparison(points_by_formula, cost="lut"):
             "ratio_cheapest": low[cost] / ref_low[cost],
         }
     return out
-
-
-def ratio_words(r):
-    """'2.1 times (7)'s' / 'the same as (7)' / '0.8 times' in words."""
-    if abs(r - 1) < 0.005:
-        return "as much as"
-    return "%.2f times" % r
-
-
-def verdict(comp_by_device_cost):
-    """Sentences, one per device: where (7) wins and by how much, at equal
-    accuracy and equal effort, from comparison() per device and cost."""
-    out = []
-    for device, by_cost in comp_by_device_cost.items():
-        c = by_cost.get("lut")
-        e = by_cost.get("luteq")
-        if not c:
-            continue
-        name = DEVICES[device]["name"]
-        wins, loses = [], []
-        for f in ("cart", "kim", "ikedo", "pts"):
-            if f not in c["formulas"]:
-                continue
-            rl = c["formulas"][f]["ratio_at_rate"]
-            re_ = e["formulas"][f]["ratio_at_rate"] if e else None
-            words = "%s %s (LUT4%s)" % (LABELS[f], ratio_words(rl),
-                                        "; %s in LUT + EBR + DSP" % ratio_words(re_) if re_ else "")
-            (wins if rl > 1 and (re_ is None or re_ > 1) else loses).append(words)
-        lead = ("(7) is the cheapest of the five" if not loses else
-                "(7) is not the cheapest of the five")
-        out.append("On the %s at %.1f million results per second (the highest rate every "
-                   "formula reaches), %s: the others' cheapest blocks at that rate take %s "
-                   "what (7)'s takes (%s, %.0f LUT4)." %
-                   (name, c["rate"], lead, ", ".join(wins + loses),
-                    c["paper_at_rate"]["config"], c["paper_at_rate"]["lut"]))
-    return out

@@ -666,7 +666,7 @@ def compare_rows(data):
 TIE = 0.05
 
 
-def _measure_words(comp, cost):
+def _measure_words(comp):
     """One cost measure at the common rate: the formulas (7) beats, ties
     and loses to, with the ratios, in words; and whether it beats all."""
     wins, ties, loses = [], [], []
@@ -693,11 +693,11 @@ def _fair_device_words(tc, dev, c, e):
     """One device and toolchain: where (7) wins, ties and loses, by how much
     (the others' cost as a multiple of (7)'s), in each measure."""
     name = fairness.DEVICES[dev]["name"]
-    lut_words, lut_all = _measure_words(c, "lut")
-    eq_words, eq_all = _measure_words(e, "luteq") if e else ("", False)
+    lut_words, lut_all = _measure_words(c)
+    eq_words, eq_all = _measure_words(e) if e else ("", False)
     p = c["paper_at_rate"]
-    bound = any(q.get("upper_bound") for f in c["formulas"].values()
-                for q in (f["at_rate"],)) or p.get("upper_bound")
+    bound = p.get("upper_bound") or any(f["at_rate"].get("upper_bound")
+                                          for f in c["formulas"].values())
     text = ("**%s, %s's tools, at equal accuracy and equal effort.** At %.1f million results per "
             "second, the highest rate every formula reaches (each at budget A, each through the "
             "same pipelining search; (7)'s cheapest block there is %s), by LUT4 %s; by LUT + EBR + "
@@ -1200,8 +1200,8 @@ def fair_summary_words(data):
         comp = fair_comparisons(data, tc)["hx8k"]
         if not comp.get("lut") or not comp.get("luteq"):
             continue
-        lut, _ = _measure_words(comp["lut"], "lut")
-        eq, _ = _measure_words(comp["luteq"], "luteq")
+        lut, _ = _measure_words(comp["lut"])
+        eq, _ = _measure_words(comp["luteq"])
         said.append("with %s's tools, at %.1f million results per second, by LUT4 %s; by LUT + "
                     "EBR + DSP %s" % (TOOLCHAIN_NAMES[tc], comp["lut"]["rate"], lut, eq))
     if not said:
