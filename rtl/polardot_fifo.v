@@ -68,7 +68,18 @@ module polardot_fifo #(
   wire              do_push = push_i && (count_q != Full);
   wire              do_pop = pop_i && (count_q != {CountW{1'b0}});
 
-  assign data_o  = mem_q[rd_ptr_q*WIDTH+:WIDTH];
+  // The head, read place by place: a multiplexer of DEPTH words, where an
+  // indexed part-select of mem_q would make Yosys build a shifter across all
+  // DEPTH * WIDTH bits.
+  reg  [ WIDTH-1:0] head;
+  integer r;
+  always @* begin
+    head = {WIDTH{1'b0}};
+    for (r = 0; r < DEPTH; r = r + 1) begin
+      if (rd_ptr_q == r[PtrW-1:0]) head = mem_q[r*WIDTH+:WIDTH];
+    end
+  end
+  assign data_o  = head;
   assign full_o  = (count_q == Full);
   assign empty_o = (count_q == {CountW{1'b0}});
 
@@ -77,8 +88,12 @@ module polardot_fifo #(
     next_place = (p == LastPlace) ? {PtrW{1'b0}} : p + 1'b1;
   endfunction
 
+  // Each place takes data_i when the push is for it (an enable per place).
+  integer w;
   always @(posedge clk_i) begin
-    if (do_push) mem_q[wr_ptr_q*WIDTH+:WIDTH] <= data_i;
+    for (w = 0; w < DEPTH; w = w + 1) begin
+      if (do_push && wr_ptr_q == w[PtrW-1:0]) mem_q[w*WIDTH+:WIDTH] <= data_i;
+    end
   end
 
   always @(posedge clk_i or negedge rst_ni) begin
