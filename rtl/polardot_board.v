@@ -42,7 +42,8 @@
 //   rx_i            1   UART from the host (idle high; asynchronous)
 //   tx_o            1   UART to the host (idle high; a register)
 //   rts_ni          1   the host can take bytes when low (tie low without flow control)
-//   cts_no          1   the board can take frames when low (a register)
+//   cts_no          1   the board can take frames when low (a register's inverse:
+//                       high from configuration, in reset and while u_vec_fifo is nearly full)
 //   err_led_o       1   an error was counted since reset
 //   act_led_o       1   a result left within the last ACT_HOLD clocks
 module polardot_board #(
@@ -178,15 +179,15 @@ module polardot_board #(
 
   // u_vec_fifo's words, for cts_no.
   reg [VecCountW-1:0] vec_count_q;
-  reg cts_n_q;
+  reg cts_q;  // the board can take frames; 0 from configuration and in reset
   always @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       vec_count_q <= {VecCountW{1'b0}};
-      cts_n_q     <= 1'b1;
+      cts_q       <= 1'b0;
     end else begin
       if ((vec_valid && !vec_full) && !vec_pop) vec_count_q <= vec_count_q + 1'b1;
       else if (!(vec_valid && !vec_full) && vec_pop) vec_count_q <= vec_count_q - 1'b1;
-      cts_n_q     <= (vec_count_q >= CtsAt);
+      cts_q       <= (vec_count_q < CtsAt);
     end
   end
 
@@ -326,7 +327,7 @@ module polardot_board #(
     end
   end
 
-  assign cts_no    = cts_n_q;
+  assign cts_no    = !cts_q;
   assign err_led_o = err_q;
   assign act_led_o = (act_q != 0);
 
