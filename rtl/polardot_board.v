@@ -20,8 +20,12 @@
 // send) rises while u_vec_fifo has 2 places or fewer left, for a host with
 // hardware flow control, and rts_ni high (the host cannot take more) holds
 // the transmitter between bytes; results then wait in the block, vectors in
-// u_vec_fifo.  Notices wait in u_note_fifo (4 places); one that finds it
-// full is only counted (a status query then goes unanswered).
+// u_vec_fifo.  Notices wait in u_note_fifo (32 places): as sequence
+// numbers are 6 bits, a host has at most 32 frames unanswered
+// (docs/formats.md), so each of them finds a place there, and every frame
+// is answered, with its result or its notice, even when the host ignores
+// the window and CTS.  A notice that still finds it full (a host with more
+// than 32 frames unanswered) is only counted.
 //
 // Counters (14 bits each, from reset, stopping at 16383; a status query
 // returns them): framing errors, bad check bytes, short frames, stray
@@ -117,6 +121,7 @@ module polardot_board #(
   localparam integer ActW = $clog2(ACT_HOLD + 1);
   localparam [ActW-1:0] ActHold = ACT_HOLD[ActW-1:0];
   localparam [2:0] CodeStatus = 3'd0, CodeOverflow = 3'd4;
+  localparam integer NoteDepth = 32;  // u_note_fifo: a host's most unanswered frames
 
   // ------------------------------------------------------------- the frames in
   wire [7:0] rx_byte;
@@ -244,7 +249,7 @@ module polardot_board #(
   wire [8:0] note_head;  // {code, seq}
   polardot_fifo #(
       .WIDTH(9),
-      .DEPTH(4)
+      .DEPTH(NoteDepth)
   ) u_note_fifo (
       .clk_i  (clk_i),
       .rst_ni (rst_ni),

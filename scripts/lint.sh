@@ -76,6 +76,35 @@ for depth in 2 5 64; do
   lint "polardot_fifo DEPTH=$depth" "$rtl/polardot_check.v" "$rtl/polardot_check_axis.v" "$rtl/polardot_fifo.v" \
        --top-module polardot_fifo -GWIDTH=3 -GDEPTH=$depth
 done
+# The board (docs/board.md): polardot_board around each block at each width
+# set, its units alone, and both board tops through the simulation wrapper
+# with the PLL models (sim/board/), as polardot-board-sim builds them.
+mapfile -t board_files < <(blocks fileset board)
+for set in $(blocks width-sets); do
+  a="${set%%:*}"; c="${set##*:}"
+  for design in 0 1 2; do
+    lint "polardot_board DESIGN=$design ANGLE_W=$a COS_W=$c" "${axis_files[@]}" "${board_files[@]}" \
+         --top-module polardot_board -GDESIGN=$design -GANGLE_W="$a" -GCOS_W="$c" \
+         -GPROM_FILE="\"$(blocks prom "$set")\""
+  done
+done
+lint "polardot_board CLK_HZ=12000000 BAUD=115200 VEC_DEPTH=4" "${axis_files[@]}" "${board_files[@]}" \
+     --top-module polardot_board -GCLK_HZ=12000000 -GBAUD=115200 -GVEC_DEPTH=4 \
+     -GPROM_FILE="\"$(blocks prom 12:12)\""
+for unit in polardot_uart_rx polardot_uart_tx; do
+  for clocks in 4 5 16 1250; do
+    lint "$unit CLKS_PER_BIT=$clocks" "$rtl/polardot_check_range.v" "$rtl/$unit.v" \
+         --top-module "$unit" -GCLKS_PER_BIT=$clocks
+  done
+done
+lint "polardot_por HOLD=2" "$rtl/polardot_check_range.v" "$rtl/polardot_por.v" --top-module polardot_por -GHOLD=2
+for board in 0 1; do
+  lint "polardot_board_pins BOARD=$board (board/icebreaker, board/hx8k)" "${axis_files[@]}" "${board_files[@]}" \
+       "$root/board/icebreaker/polardot_icebreaker.v" "$root/board/hx8k/polardot_hx8k.v" \
+       "$root/sim/board/SB_PLL40_CORE.v" "$root/sim/board/SB_PLL40_PAD.v" \
+       "$root/sim/board/polardot_board_pins.v" --top-module polardot_board_pins -GBOARD=$board \
+       -GPROM_FILE="\"$(blocks prom 12:12)\""
+done
 lint "polardot_rom" "$rtl/polardot_check.v" "$rtl/polardot_rom.v" --top-module polardot_rom \
      -GMEM_FILE="\"$(blocks prom 12:12)\""
 lint "polardot_check" "$rtl/polardot_check.v" --top-module polardot_check
