@@ -8,7 +8,7 @@ PROM    := $(BUILD)/polardot-prom
 SEED    ?= 1
 RANDOM_VECTORS ?= 100000
 
-.PHONY: help deps venv configure build test tidy test-sanitize fuzz formal mutate narrow soak sim sim-sc wave wave-fst wave-png prom lint synth report render bench verify-exhaustive docs docs-check clean
+.PHONY: help deps venv configure build test tidy bitstream prog board-check test-sanitize fuzz formal mutate narrow soak sim sim-sc wave wave-fst wave-png prom lint synth report render bench verify-exhaustive docs docs-check clean
 
 help:
 	@echo "polardot make targets:"
@@ -24,6 +24,11 @@ help:
 	@echo "               cocotb, FuseSoC, the Python package, the install, lint, synthesis check)"
 	@echo "  make tidy    the long tests: clang-tidy on every C++ file, the formal mutants, the PyPI toolchain,"
 	@echo "               the rest of cocotb's Verilator sets (CI runs them after make test)"
+	@echo "  make bitstream BOARD=icebreaker|hx8k  the board's .bin (Yosys, nextpnr-ice40, icepack), both"
+	@echo "               timing reports (nextpnr, icetime) checked against its PLL clock (docs/board.md)"
+	@echo "  make prog BOARD=...  iceprog that .bin onto the board (the board on USB)"
+	@echo "  make board-check  the full checks without a board: 10^4 vectors through each board top"
+	@echo "               over a pty, 10^3 through the HX8K bitstream in Icarus, netlists vs RTL"
 	@echo "  make wave    short stream with stalls traced to $(BUILD)/wave.vcd, opened in GTKWave"
 	@echo "               with the Fig. 2 view (rtl/polardot_fig2.gtkw) when a display is there"
 	@echo "  make wave-fst  the same as FST"
@@ -69,7 +74,24 @@ build: configure
 	cmake --build $(BUILD) -j $(JOBS)
 
 test: build
-	cd $(BUILD) && ctest -j $(JOBS) --output-on-failure -LE long
+	cd $(BUILD) && ctest -j $(JOBS) --output-on-failure -LE '^(long|board)$$'
+
+# The boards (docs/board.md).  bitstream: Yosys, nextpnr-ice40, icepack and
+# icetime for BOARD (board/boards.json), failing unless both timing reports
+# meet the PLL clock -> $(BUILD)/board/BOARD/polardot_BOARD.bin.  prog: that
+# file onto the board's flash with iceprog (needs the board on USB).
+# board-check: the full checks without a board (label board): 10^4 vectors
+# through each board top in Verilator over a pty, 10^3 through the HX8K
+# bitstream itself in Icarus, the synthesized netlists against the RTL.
+BOARD ?= icebreaker
+bitstream: deps
+	python3 board/bitstream.py $(BOARD) --out $(BUILD)/board/$(BOARD)
+
+prog: bitstream
+	iceprog $(BUILD)/board/$(BOARD)/polardot_$(BOARD).bin
+
+board-check: build
+	cd $(BUILD) && ctest -j $(JOBS) --output-on-failure -L '^board$$'
 
 # The tests labelled long (CMakeLists.txt): clang-tidy on every C++ file,
 # the cost study's second toolchain (the venv, then cost.sh --toolchain pypi
@@ -98,7 +120,8 @@ test-sanitize: deps
 	cmake --build $(SAN_BUILD) -j $(JOBS)
 	cd $(SAN_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-	  ctest -j $(JOBS) --output-on-failure -E '^(lint|synth|fuzz|formal|mutate|docs|python|cocotb|fusesoc|install)\.'
+	  ctest -j $(JOBS) --output-on-failure -LE '^(long|board)$$' \
+	  -E '^(lint|synth|fuzz|formal|mutate|docs|python|cocotb|fusesoc|install|netlist)\.|^board\.bitstream'
 
 FUZZ_SECONDS ?= 300
 fuzz: deps

@@ -28,11 +28,13 @@ add_subdirectory(vectors)
 add_subdirectory(check)
 add_subdirectory(harness)
 add_subdirectory(cli)
+add_subdirectory(uart)
 # The rooms below need Verilated models (rtl/), which the fuzz build has not.
 if(TARGET polardot_vmodels)
   add_subdirectory(bench)
   add_subdirectory(verify)
   add_subdirectory(systemc)
+  add_subdirectory(board)
 endif()
 
 # Everything of sim/ for the tests (tb/).

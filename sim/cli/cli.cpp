@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iostream>
 #include <optional>
+#include <utility>
 
 #include "polardot/prom_locate.hpp"
 #include "polardot/tool_cli.hpp"
@@ -13,12 +14,7 @@
 
 namespace polardot::sim {
 
-void add_sim_options(CLI::App& app, SimOptions& o) {
-    app.add_option("-d,--design", o.design,
-                   "the block: seq (the paper's Fig. 2, one PROM, 3 clocks a result) or pipe "
-                   "(three PROM1 copies, one result a clock)")
-        ->check(CLI::IsMember({"seq", "pipe"}))
-        ->capture_default_str();
+void add_vector_options(CLI::App& app, VectorOptions& o, const std::string& seed_help) {
     app.add_option("-i,--input,input", o.input,
                    "CSV file of vectors, one per line alpha_n,beta_n,alpha_l,beta_l "
                    "('#' comments and blank lines ignored), or - for standard input");
@@ -31,8 +27,7 @@ void add_sim_options(CLI::App& app, SimOptions& o) {
     app.add_option("-r,--random", o.random,
                    "also feed N random vectors (drawn as they are fed: any N, no memory cost)")
         ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 40));
-    app.add_option("-s,--seed", o.seed, "seed of the random vectors and of the stall patterns")
-        ->capture_default_str();
+    app.add_option("-s,--seed", o.seed, seed_help)->capture_default_str();
     app.add_flag("--corners", o.corners,
                  "also feed the corner cases (quadrant boundaries of every sum, code 0, "
                  "the largest code, N = L, opposite and orthogonal vectors)");
@@ -42,6 +37,15 @@ void add_sim_options(CLI::App& app, SimOptions& o) {
     app.add_option("--summary-json", o.summary_json,
                    "also write the summary to FILE as JSON (docs/formats.md), - for standard "
                    "output");
+}
+
+void add_sim_options(CLI::App& app, SimOptions& o) {
+    app.add_option("-d,--design", o.design,
+                   "the block: seq (the paper's Fig. 2, one PROM, 3 clocks a result) or pipe "
+                   "(three PROM1 copies, one result a clock)")
+        ->check(CLI::IsMember({"seq", "pipe"}))
+        ->capture_default_str();
+    add_vector_options(app, o, "seed of the random vectors and of the stall patterns");
     auto* vcd = app.add_option("--vcd", o.vcd, "dump the waveforms of the run to a VCD file");
     auto* fst = app.add_option("--fst", o.fst, "dump the waveforms of the run to an FST file");
     vcd->excludes(fst);
@@ -74,10 +78,15 @@ void add_sim_options(CLI::App& app, SimOptions& o) {
     add_prom_dir_option(app, o.prom_dir);
 }
 
-std::string check_sim_options(const SimOptions& o) {
+std::string check_vector_options(const VectorOptions& o, const std::string& verb) {
     if (o.input.empty() && !o.corners && o.random == 0) {
-        return "nothing to simulate: give an input file (or -), --corners or --random N";
+        return "nothing to " + verb + ": give an input file (or -), --corners or --random N";
     }
+    return {};
+}
+
+std::string check_sim_options(const SimOptions& o) {
+    if (std::string why = check_vector_options(o, "simulate"); !why.empty()) return why;
     if (!o.tracing() && (o.trace_from != 0 || o.trace_to)) {
         return "--trace-from and --trace-to need --vcd FILE or --fst FILE";
     }
@@ -87,7 +96,7 @@ std::string check_sim_options(const SimOptions& o) {
     return {};
 }
 
-std::vector<AngleVector> gather_vectors(const SimOptions& o, const Widths& widths,
+std::vector<AngleVector> gather_vectors(const VectorOptions& o, const Widths& widths,
                                         const std::string& program, std::string* units_line) {
     std::vector<AngleVector> vectors;
     const std::optional<AngleUnit> unit =
@@ -130,7 +139,7 @@ std::vector<AngleVector> gather_vectors(const SimOptions& o, const Widths& width
     return vectors;
 }
 
-VectorSource vector_source(const SimOptions& o, const Widths& widths,
+VectorSource vector_source(const VectorOptions& o, const Widths& widths,
                            std::vector<AngleVector> listed) {
     VectorSource first = from_list(std::move(listed));
     if (o.random == 0) return first;
@@ -168,11 +177,22 @@ RunOutputs::RunOutputs(const SimOptions& o) : summary_path_(o.summary_json), des
     if (!summary_path_.empty()) check_writable_target(summary_path_);
 }
 
+RunOutputs::RunOutputs(const VectorOptions& o, std::string design)
+    : summary_path_(o.summary_json), design_(std::move(design)) {
+    if (!o.output.empty()) csv_ = std::make_unique<OutputFile>(o.output);
+    if (!summary_path_.empty()) check_writable_target(summary_path_);
+}
+
 void RunOutputs::attach(StreamOptions& so, int cos_w) {
     if (!csv_) return;
+    so.on_result = result_sink(cos_w);
+}
+
+ResultSink RunOutputs::result_sink(int cos_w) {
+    if (!csv_) return {};
     std::ostream& out = csv_->stream();
     out << kResultHeader << '\n';
-    so.on_result = [&out, cos_w](const AngleVector& v, std::int32_t dot) {
+    return [&out, cos_w](const AngleVector& v, std::int32_t dot) {
         write_result_line(out, v, dot, cos_w);
     };
 }
@@ -189,12 +209,18 @@ void RunOutputs::write_summary(const std::string& program, const Widths& widths,
     file.commit();
 }
 
-int sim_tool_main(CLI::App& app, int argc, char** argv, const char* program, const Widths& widths,
-                  const SimRun& run) {
-    SimOptions o;
-    add_sim_options(app, o);
+void RunOutputs::write_summary(const std::function<void(std::ostream&)>& write_json) const {
+    if (summary_path_.empty()) return;
+    OutputFile file(summary_path_);
+    write_json(file.stream());
+    file.commit();
+}
+
+int vector_tool_main(CLI::App& app, int argc, char** argv, const char* program,
+                     const Widths& widths, const VectorOptions& o,
+                     const std::function<std::string()>& check, const VectorRun& run) {
     if (const int rc = parse_command_line(app, argc, argv, program); rc >= 0) return rc;
-    if (const std::string why = check_sim_options(o); !why.empty()) {
+    if (const std::string why = check(); !why.empty()) {
         std::cerr << program << ": " << why << '\n';
         return 2;
     }
@@ -204,12 +230,23 @@ int sim_tool_main(CLI::App& app, int argc, char** argv, const char* program, con
         // PROM1's table, found and checked before anything runs.
         set_prom_dir(o.prom_dir);
         input.prom_table = prom_table(widths);
-        RunOutputs files(o);
-        return run(o, std::move(vectors), files, input);
+        return run(std::move(vectors), input);
     } catch (const std::exception& e) {
         std::cerr << program << ": " << e.what() << '\n';
         return 2;
     }
+}
+
+int sim_tool_main(CLI::App& app, int argc, char** argv, const char* program, const Widths& widths,
+                  const SimRun& run) {
+    SimOptions o;
+    add_sim_options(app, o);
+    return vector_tool_main(
+        app, argc, argv, program, widths, o, [&o] { return check_sim_options(o); },
+        [&o, &run](std::vector<AngleVector> vectors, const RunInput& input) {
+            RunOutputs files(o);
+            return run(o, std::move(vectors), files, input);
+        });
 }
 
 }  // namespace polardot::sim

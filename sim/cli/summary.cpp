@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdio>
 
-#include "polardot/json_writer.hpp"
 #include "polardot/tool_cli.hpp"
 
 namespace polardot::sim {
@@ -25,11 +24,7 @@ double results_per_second(const StreamReport& r) {
 
 void print_summary(std::ostream& out, const std::string& program, const std::string& design,
                    const Widths& widths, const RunInput& input, const StreamReport& r) {
-    const double lsb = std::ldexp(1.0, -widths.cos_w);
-    out << program << ": design " << design << ", ANGLE_W=" << widths.angle_w
-        << " COS_W=" << widths.cos_w << '\n';
-    out << "  input units         " << input.units << '\n';
-    out << "  PROM table          " << input.prom_table << '\n';
+    print_summary_head(out, program, design, widths, input);
     out << "  vectors             " << r.vectors << '\n';
     out << "  results             " << r.results << '\n';
     out << "  clocks              " << r.clocks << '\n';
@@ -39,6 +34,20 @@ void print_summary(std::ostream& out, const std::string& program, const std::str
     out << "  mismatches          " << r.mismatches << " (golden model), " << r.cycle_mismatches
         << " (cycle model), " << r.protocol_errors << " (handshake), " << r.spurious
         << " spurious, " << r.lost << " lost\n";
+    print_summary_tail(out, widths, r, r.passed());
+}
+
+void print_summary_head(std::ostream& out, const std::string& program, const std::string& design,
+                        const Widths& widths, const RunInput& input) {
+    out << program << ": design " << design << ", ANGLE_W=" << widths.angle_w
+        << " COS_W=" << widths.cos_w << '\n';
+    out << "  input units         " << input.units << '\n';
+    out << "  PROM table          " << input.prom_table << '\n';
+}
+
+void print_summary_tail(std::ostream& out, const Widths& widths, const StreamReport& r,
+                        bool passed) {
+    const double lsb = std::ldexp(1.0, -widths.cos_w);
     out << "  worst error         " << fmt("%.3f", r.error.worst_lsb) << " LSB ("
         << fmt("%.3g", r.error.worst_lsb * lsb) << ") vs double precision, at "
         << format_vector(r.error.worst_vector) << '\n';
@@ -46,7 +55,7 @@ void print_summary(std::ostream& out, const std::string& program, const std::str
     out << "  results per second  " << fmt("%.3g", results_per_second(r)) << " ("
         << fmt("%.3f", r.seconds) << " s)\n";
     for (const auto& f : r.failures) out << "  FAIL " << f << '\n';
-    out << (r.passed() ? "PASS" : "FAIL") << ": " << r.results << " results, " << r.mismatches
+    out << (passed ? "PASS" : "FAIL") << ": " << r.results << " results, " << r.mismatches
         << " mismatches\n";
 }
 
@@ -54,6 +63,14 @@ void write_summary_json(std::ostream& out, const std::string& program, const std
                         const Widths& widths, const RunInput& input, const StreamReport& r) {
     JsonWriter json(out);
     json.begin_object();
+    write_summary_fields(json, program, design, widths, input, r, r.passed());
+    json.end_object();
+    json.finish();
+}
+
+void write_summary_fields(JsonWriter& json, const std::string& program, const std::string& design,
+                          const Widths& widths, const RunInput& input, const StreamReport& r,
+                          bool passed) {
     json.field("tool", program);
     json.field("version", project_version());
     json.field("design", design);
@@ -77,9 +94,7 @@ void write_summary_json(std::ostream& out, const std::string& program, const std
     json.field("rms_lsb", r.error.rms_lsb());
     json.field("seconds", r.seconds);
     json.field("results_per_second", results_per_second(r));
-    json.field("passed", r.passed());
-    json.end_object();
-    json.finish();
+    json.field("passed", passed);
 }
 
 }  // namespace polardot::sim
