@@ -193,6 +193,9 @@ function(polardot_manifest_header path)
   endforeach()
   list(REMOVE_DUPLICATES all)
   list(JOIN all " " all)
+  _polardot_json_list(board filesets board)
+  list(TRANSFORM board PREPEND ${PROJECT_SOURCE_DIR}/rtl/)
+  list(JOIN board " " board)
   _polardot_json_list(sets width_sets)
   list(TRANSFORM sets PREPEND "\"")
   list(TRANSFORM sets APPEND "\"")
@@ -217,6 +220,10 @@ inline constexpr Block kBlocks[] = {
 
 // Every RTL file of every block, each once.
 inline constexpr const char* kAllFiles = "@all@";
+
+// The board's RTL files (the manifest's fileset "board": the UART, the
+// frames, polardot_board), which no block lists.
+inline constexpr const char* kBoardFiles = "@board@";
 
 // The ANGLE_W:COS_W sets with a committed PROM1 table.
 inline constexpr const char* kWidthSets[] = {@sets@};

@@ -39,7 +39,7 @@
 //   BAUD       the UART's bits per second; CLK_HZ / BAUD, rounded, is the
 //              clocks per bit, at least 4, within 2 % of the exact ratio
 //   VEC_DEPTH  vectors u_vec_fifo holds, [4, 64]
-//   ACT_HOLD   clocks act_led_o stays high after a result, [1, 2^24]
+//   ACT_HOLD   clocks act_led_o stays high after a result, [1, 2^25]
 //
 // Ports
 //   clk_i, rst_ni   1   clock, asynchronous reset (active low)
@@ -107,7 +107,7 @@ module polardot_board #(
       .NAME  ("ACT_HOLD"),
       .VALUE (ACT_HOLD),
       .MIN   (1),
-      .MAX   (1 << 24)
+      .MAX   (1 << 25)
   ) u_check_act ();
 
   localparam integer WordW = 4 * ANGLE_W;  // a vector frame's word {beta_l, alpha_l, beta_n, alpha_n}
@@ -118,7 +118,7 @@ module polardot_board #(
   localparam integer VecCountW = $clog2(VEC_DEPTH + 1);  // u_vec_fifo's words, 0..VEC_DEPTH
   localparam integer CtsAtI = VEC_DEPTH - 2;
   localparam [VecCountW-1:0] CtsAt = CtsAtI[VecCountW-1:0];  // cts_no rises at this many words
-  localparam integer ActW = $clog2(ACT_HOLD + 1);
+  localparam integer ActW = (ACT_HOLD > 0) ? $clog2(ACT_HOLD + 1) : 1;  // counts 0..ACT_HOLD
   localparam [ActW-1:0] ActHold = ACT_HOLD[ActW-1:0];
   localparam [2:0] CodeStatus = 3'd0, CodeOverflow = 3'd4;
   localparam integer NoteDepth = 32;  // u_note_fifo: a host's most unanswered frames

@@ -46,14 +46,14 @@ Result run(const std::string& cmd, const TempDir& dir) {
 // manifest's order, which every tool accepts (each top elaborates only what
 // it instantiates).
 std::string rtl_files(const std::string& /*top*/) {
-    return std::string(" ") + manifest::kAllFiles;
+    return std::string(" ") + manifest::kAllFiles + " " + manifest::kBoardFiles;
 }
 
 // Does the top have a PROM table parameter (PROM_FILE, or MEM_FILE for the ROM)?
 std::string table_param(const std::string& top) {
     if (top == "polardot_rom") return "MEM_FILE";
     for (const char* t : {"polardot_fig2", "polardot_pipe", "polardot_polar", "polardot_paper_fast",
-                          "polardot_cos", "polardot_shell", "polardot_axis"}) {
+                          "polardot_cos", "polardot_shell", "polardot_axis", "polardot_board"}) {
         if (top == t) return "PROM_FILE";
     }
     return "";
@@ -231,6 +231,34 @@ std::vector<Rejected> rejected_values() {
     for (const char* p : {"LAST_EN", "ID_EN", "USER_EN"}) axis("polardot_axis", p, 0, 1);
     axis("polardot_fifo", "DEPTH", 2, 64);
     both("polardot_fifo", "WIDTH", 1, 128);
+    // The board's modules: one rtl/polardot_check_range.v per parameter.
+    auto board = [&](const std::string& top, const std::string& p, const std::string& name,
+                     const std::string& value, const std::string& shown, int lo, int hi) {
+        v.push_back({top, p, value, "", {},
+                     top + ": " + name + " = " + shown + axis_file + " " + range(lo, hi),
+                     "polardot: " + name + axis_file + " (rtl/polardot_check_range.v)"});
+    };
+    auto board_both = [&](const std::string& top, const std::string& p, int lo, int hi) {
+        for (const int value : {lo - 1, hi + 1}) {
+            board(top, p, p, std::to_string(value), std::to_string(value), lo, hi);
+        }
+    };
+    // CLK_HZ below its range at 9600 baud (else the clocks per bit are out
+    // of range too), VEC_DEPTH above it is polardot_fifo's DEPTH as well.
+    v.push_back({"polardot_board", "CLK_HZ", "999999", "", {{"BAUD", "9600"}},
+                 "polardot_board: CLK_HZ = 999999" + axis_file + " " + range(1000000, 400000000),
+                 "polardot: CLK_HZ" + axis_file + " (rtl/polardot_check_range.v)"});
+    board("polardot_board", "CLK_HZ", "CLK_HZ", "400000001", "400000001", 1000000, 400000000);
+    board("polardot_board", "VEC_DEPTH", "VEC_DEPTH", "3", "3", 4, 64);
+    board_both("polardot_board", "ACT_HOLD", 1, 1 << 25);
+    // BAUD through what it sets: at 48 MHz, 16 Mbaud is 3 clocks a bit, and
+    // 2.9 Mbaud is 17 clocks, 2.7 % off.
+    board("polardot_board", "BAUD", "CLK_HZ / BAUD", "16000000", "3", 4, 65535);
+    board("polardot_board", "BAUD", "the baud rate's error in per mille", "2900000", "27", 0, 20);
+    for (const char* top : {"polardot_uart_rx", "polardot_uart_tx"}) {
+        board_both(top, "CLKS_PER_BIT", 4, 65535);
+    }
+    board_both("polardot_por", "HOLD", 2, 1 << 24);
     return v;
 }
 
