@@ -51,3 +51,12 @@ add_test(NAME mutate.sample
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/mutate.py --sample --jobs 1
                  --out ${PROJECT_BINARY_DIR}/mutate-sample)
 set_tests_properties(mutate.sample PROPERTIES TIMEOUT 600 LABELS mutate)
+
+# The board's frame decoder (formal/prove_frames.py, about 30 s): its
+# properties proved at ANGLE_W 12, 4 and 16, each cover reached, each mutant
+# of formal/frame_mutants.json rejected.
+add_test(NAME formal.frames
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/prove_frames.py
+                 --out ${PROJECT_BINARY_DIR}/formal/frames
+                 --json ${PROJECT_BINARY_DIR}/formal/frames.json)
+set_tests_properties(formal.frames PROPERTIES TIMEOUT 600 LABELS formal)

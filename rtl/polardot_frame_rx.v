@@ -173,5 +173,119 @@ module polardot_frame_rx #(
   assign ev_short_o     = ev_short_q;
   assign ev_stray_o     = ev_stray_q;
 
+`ifdef FORMAL
+  // ---------------------------------------------------------------- formal
+  // The properties (formal/prove_frames.py, docs/verification.md): a
+  // reference of docs/formats.md's frames, written apart from the logic
+  // above (each data byte stored at its index, its own CRC-7), and every
+  // output, on every clock, equal to what the reference says of the byte
+  // before: a vector is delivered exactly when a good vector frame ended,
+  // with its header's sequence number and its data bytes' word; a frame is
+  // dropped with the code of docs/formats.md, and every event is raised
+  // exactly when its byte came.  The stage invariants tie the decoder's
+  // registers to the reference's, so that k-induction closes.
+  // With POLARDOT_COVER defined (cover_vec, ...) the one cover is asserted
+  // false instead: a counterexample is a trace that reaches it.
+  reg f_past_valid = 1'b0;
+  always @(posedge clk_i) f_past_valid <= 1'b1;
+  always @* if (!f_past_valid) assume (!rst_ni);
+
+  function automatic [6:0] f_crc7(input [6:0] crc, input [7:0] b);
+    integer j;
+    begin
+      f_crc7 = crc;
+      for (j = 7; j >= 0; j = j - 1)
+        f_crc7 = {f_crc7[5:0], 1'b0} ^ ({7{f_crc7[6] ^ b[j]}} & 7'b0001001);
+    end
+  endfunction
+
+  reg f_in_q, f_query_q;  // the reference: inside a frame, of which kind
+  reg [5:0] f_seq_q;
+  reg [3:0] f_n_q;  // data bytes of the frame so far
+  reg [ShiftW-1:0] f_data_q;  // data byte i at [7i +: 7]
+  reg [6:0] f_crc_q;  // CRC-7 of the header and the data bytes so far
+
+  wire f_good = byte_valid_i && !frame_err_i;
+  wire f_data = f_good && !byte_i[7];
+  wire f_due = f_in_q && (f_n_q == (f_query_q ? 4'd0 : LastData));  // the check byte is due
+  wire f_check_ok = (byte_i[6:0] == f_crc_q);
+  wire f_vec_d = f_data && f_due && !f_query_q && f_check_ok;
+  wire f_query_d = f_data && f_due && f_query_q && f_check_ok;
+  wire f_bad_d = f_data && f_due && !f_check_ok;
+  wire f_short_d = f_good && byte_i[7] && f_in_q;
+  wire f_ferr_d = byte_valid_i && frame_err_i;
+  wire f_stray_d = f_data && !f_in_q;
+  wire f_note_d = f_bad_d || f_short_d || (f_ferr_d && f_in_q);
+  wire [2:0] f_code_d = f_bad_d ? 3'd1 : f_short_d ? 3'd2 : 3'd3;
+
+  reg f_vec_q, f_query_ok_q, f_note_q, f_bad_q, f_short_q, f_ferr_q, f_stray_q;
+  reg [2:0] f_code_q;
+  reg [5:0] f_seq_out_q;
+  reg [WORD_W-1:0] f_word_q;
+  integer f_i;
+  always @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      f_in_q <= 1'b0; f_query_q <= 1'b0; f_seq_q <= 6'd0; f_n_q <= 4'd0;
+      f_data_q <= {ShiftW{1'b0}}; f_crc_q <= 7'd0;
+      f_vec_q <= 1'b0; f_query_ok_q <= 1'b0; f_note_q <= 1'b0; f_bad_q <= 1'b0;
+      f_short_q <= 1'b0; f_ferr_q <= 1'b0; f_stray_q <= 1'b0; f_code_q <= 3'd0;
+      f_seq_out_q <= 6'd0; f_word_q <= {WORD_W{1'b0}};
+    end else begin
+      f_vec_q <= f_vec_d; f_query_ok_q <= f_query_d; f_note_q <= f_note_d;
+      f_bad_q <= f_bad_d; f_short_q <= f_short_d; f_ferr_q <= f_ferr_d; f_stray_q <= f_stray_d;
+      f_code_q <= f_code_d; f_seq_out_q <= f_seq_q; f_word_q <= f_data_q[WORD_W-1:0];
+      if (f_ferr_d) f_in_q <= 1'b0;
+      else if (f_good && byte_i[7]) begin
+        f_in_q <= 1'b1; f_query_q <= byte_i[6]; f_seq_q <= byte_i[5:0]; f_n_q <= 4'd0;
+        f_crc_q <= f_crc7(7'd0, byte_i);
+      end else if (f_data && f_in_q && f_due) f_in_q <= 1'b0;
+      else if (f_data && f_in_q) begin
+        for (f_i = 0; f_i < DataBytes; f_i = f_i + 1)
+          if (f_n_q == f_i[3:0]) f_data_q[7*f_i+:7] <= byte_i[6:0];
+        f_n_q <= f_n_q + 1'b1;
+        f_crc_q <= f_crc7(f_crc_q, byte_i);
+      end
+    end
+  end
+
+`ifndef POLARDOT_COVER
+  always @* if (f_past_valid && rst_ni) begin
+    // the properties
+    assert (vec_q == f_vec_q);
+    assert (query_valid_q == f_query_ok_q);
+    assert (note_q == f_note_q);
+    if (vec_q) assert (seq_out_q == f_seq_out_q && shift_q[WORD_W-1:0] == f_word_q);
+    if (query_valid_q) assert (seq_out_q == f_seq_out_q);
+    if (note_q) assert (code_q == f_code_q && seq_out_q == f_seq_out_q);
+    assert (ev_frame_err_q == f_ferr_q && ev_bad_check_q == f_bad_q &&
+            ev_short_q == f_short_q && ev_stray_q == f_stray_q);
+    // the stage invariants
+    assert (in_frame_q == f_in_q);
+    if (f_in_q) begin
+      assert (query_q == f_query_q && seq_q == f_seq_q && index_q == f_n_q && crc_q == f_crc_q);
+      assert (f_n_q <= (f_query_q ? 4'd0 : LastData));
+    end
+  end
+  // The data bytes so far, in the decoder's shift register: with n bytes,
+  // byte i sits at [ShiftW - 7n + 7i +: 7].
+  genvar f_n, f_b;
+  for (f_n = 1; f_n <= DataBytes; f_n = f_n + 1) begin : g_f_bytes
+    for (f_b = 0; f_b < f_n; f_b = f_b + 1) begin : g_f_byte
+      always @* if (f_past_valid && rst_ni && f_in_q && !f_query_q && f_n_q == f_n)
+        assert (shift_q[ShiftW-7*f_n+7*f_b+:7] == f_data_q[7*f_b+:7]);
+    end
+  end
+`else
+  always @* if (f_past_valid && rst_ni) begin
+`ifdef COVER_VEC  assert (!vec_q); `endif
+`ifdef COVER_QUERY  assert (!query_valid_q); `endif
+`ifdef COVER_BAD_CHECK  assert (!(note_q && code_q == 3'd1)); `endif
+`ifdef COVER_SHORT  assert (!(note_q && code_q == 3'd2)); `endif
+`ifdef COVER_FRAME_ERR  assert (!(note_q && code_q == 3'd3)); `endif
+`ifdef COVER_STRAY  assert (!ev_stray_q); `endif
+  end
+`endif
+`endif
+
 endmodule
 `default_nettype wire

@@ -1,0 +1,178 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
+"""The formal proof of the board's frame decoder, rtl/polardot_frame_rx.v
+(docs/verification.md, "Formal proofs"), with Debian's Yosys and ABC, as
+formal/prove.py does for the blocks.
+
+The properties live in the decoder, under `ifdef FORMAL: a reference of
+docs/formats.md's frames written apart from the logic, every output equal
+to it on every clock (a vector delivered exactly when a good vector frame
+ended, with its sequence number and word; every drop with its code; every
+event), and the stage invariants that let k-induction close.  The inputs
+(the bytes, their framing errors, the reset after the first clock) are free.
+
+  proof    every property at ANGLE_W; ind closes, bmc3 finds no counterexample
+  cover    POLARDOT_COVER with one cover: bmc3 must reach it
+  mutant   an edit from formal/frame_mutants.json: bmc3 must find a counterexample
+
+  formal/prove_frames.py [--widths 12,4,16] [--only proof,cover,mutant] [--json FILE]
+
+Exit status: 0 every job as expected, 1 one was not, 2 bad options or tools."""
+import argparse
+import json
+import os
+import shutil
+import sys
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import prove  # noqa: E402  (formal/prove.py: run, abc, prove_aig, ASSERTED, ToolError)
+
+ROOT = prove.ROOT
+RTL = os.path.join(ROOT, "rtl")
+FILES = ["polardot_crc7.v", "polardot_frame_rx.v"]
+MUTANTS = os.path.join(ROOT, "formal", "frame_mutants.json")
+COVERS = ["COVER_VEC", "COVER_QUERY", "COVER_BAD_CHECK", "COVER_SHORT", "COVER_FRAME_ERR",
+          "COVER_STRAY"]
+SEARCH_FRAMES = 30
+
+
+def yosys_script(rtl_dir, angle_w, defines, aig):
+    files = " ".join(os.path.join(rtl_dir, f) for f in FILES)
+    return "\n".join([
+        "read_verilog -formal -DFORMAL %s %s" % (" ".join("-D" + d for d in defines), files),
+        "chparam -set ANGLE_W %d polardot_frame_rx" % angle_w,
+        "prep -top polardot_frame_rx",
+        "flatten",
+        # The decoder's outputs are not properties: only its assertions are.
+        "delete -output o:*",
+        "async2sync",
+        "dffunmap",
+        "setundef -anyseq -undriven",
+        "opt -fast -nosdff -nodffe",
+        "techmap",
+        "opt -fast -nosdff -nodffe",
+        "abc -g AND -fast",
+        "opt_clean",
+        "write_aiger -zinit %s" % aig,
+    ]) + "\n"
+
+
+def build(work, rtl_dir, angle_w, defines):
+    os.makedirs(work, exist_ok=True)
+    aig = os.path.join(work, "model.aig")
+    script = os.path.join(work, "model.ys")
+    with open(script, "w") as f:
+        f.write(yosys_script(rtl_dir, angle_w, defines, aig))
+    rc, out = prove.run(["yosys", "-q", "-s", script], os.path.join(work, "yosys.log"),
+                        prove.JOB_SECONDS)
+    if rc != 0 or not os.path.exists(aig):
+        raise prove.ToolError("yosys failed: %s" % "\n".join(out.strip().splitlines()[-5:]))
+    return aig
+
+
+def mutant_rtl(mutant, work):
+    """A copy of the decoder's files with the mutant's one edit."""
+    rtl = os.path.join(work, "rtl")
+    os.makedirs(rtl, exist_ok=True)
+    for f in FILES:
+        shutil.copy(os.path.join(RTL, f), rtl)
+    target = os.path.join(rtl, mutant["file"])
+    with open(target, encoding="utf-8") as f:
+        text = f.read()
+    if text.count(mutant["find"]) != 1:
+        raise ValueError("mutant %s: its text occurs %d times in rtl/%s, not once"
+                         % (mutant["name"], text.count(mutant["find"]), mutant["file"]))
+    with open(target, "w", encoding="utf-8") as f:
+        f.write(text.replace(mutant["find"], mutant["replace"]))
+    return rtl
+
+
+def run_job(job, out):
+    work = os.path.join(out, job["name"])
+    shutil.rmtree(work, ignore_errors=True)
+    start = time.monotonic()
+    try:
+        rtl = mutant_rtl(job["mutant"], work) if "mutant" in job else RTL
+        aig = build(work, rtl, job["angle_w"], job.get("defines", []))
+        if job["kind"] == "proof":
+            job["outcome"] = prove.prove_aig(aig, work, job)
+            job["passed"] = job["outcome"].startswith("proved")
+        else:
+            text = prove.abc(aig, "orpos; bmc3 -F %d" % SEARCH_FRAMES, work, "bmc")
+            m = prove.ASSERTED.search(text)
+            word = "reached" if job["kind"] == "cover" else "rejected: counterexample"
+            job["outcome"] = ("%s in frame %s" % (word, m.group(2)) if m else
+                              "%s in %d frames" % ("not reached" if job["kind"] == "cover"
+                                                   else "survived", SEARCH_FRAMES))
+            job["passed"] = m is not None
+    except (prove.ToolError, OSError, ValueError) as e:
+        job["outcome"] = "error: %s" % e
+        job["passed"] = False
+    job["seconds"] = round(time.monotonic() - start, 2)
+    return job
+
+
+def plan(widths, kinds):
+    jobs = []
+    if "proof" in kinds:
+        jobs += [{"kind": "proof", "angle_w": a, "name": "proof-frame_rx-%d" % a} for a in widths]
+    if "cover" in kinds:
+        jobs += [{"kind": "cover", "angle_w": widths[0], "defines": ["POLARDOT_COVER", c],
+                  "name": "cover-frame_rx-" + c.lower()} for c in COVERS]
+    if "mutant" in kinds:
+        with open(MUTANTS, encoding="utf-8") as f:
+            mutants = json.load(f)["mutants"]
+        jobs += [{"kind": "mutant", "angle_w": widths[0], "mutant": m,
+                  "name": "mutant-frame_rx-" + m["name"]} for m in mutants]
+    return jobs
+
+
+def describe(job):
+    what = {"proof": "every property", "cover": "cover " + job.get("defines", ["", ""])[-1],
+            "mutant": "must reject " + job.get("mutant", {}).get("name", "")}[job["kind"]]
+    return "formal %-6s frame_rx ANGLE_W=%-2d %-32s %s (%.1f s)" % (
+        job["kind"], job["angle_w"], what, job["outcome"], job["seconds"])
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--widths", default="12,4,16", help="ANGLE_W of the proofs; covers and "
+                    "mutants at the first")
+    ap.add_argument("--only", default="proof,cover,mutant")
+    ap.add_argument("--out", default=os.path.join(ROOT, "build", "formal", "frames"))
+    ap.add_argument("--json", help="write every job's result to this file")
+    args = ap.parse_args(argv)
+    for tool in ("yosys", "yosys-abc"):
+        if shutil.which(tool) is None:
+            print("prove_frames: %s not found (Debian package yosys)" % tool, file=sys.stderr)
+            return 2
+    try:
+        widths = [int(w) for w in args.widths.split(",")]
+        jobs = plan(widths, args.only.split(","))
+    except (ValueError, OSError, KeyError) as e:
+        print("prove_frames: %s" % e, file=sys.stderr)
+        return 2
+    start = time.monotonic()
+    results = []
+    for job in jobs:
+        results.append(run_job(job, os.path.abspath(args.out)))
+        print(describe(results[-1]), flush=True)
+    failed = [j["name"] for j in results if not j["passed"]]
+    wall = time.monotonic() - start
+    print("formal frames: %d of %d jobs as expected in %.1f s%s" % (
+        len(results) - len(failed), len(results), wall,
+        "; FAILED: " + ", ".join(failed) if failed else ""))
+    if args.json:
+        for j in results:
+            if "mutant" in j:
+                j["mutant"] = j["mutant"]["name"]
+        with open(args.json, "w") as f:
+            json.dump({"jobs": results, "wall_seconds": round(wall, 1),
+                       "tools": prove.tool_versions()}, f, indent=2)
+            f.write("\n")
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
