@@ -122,5 +122,119 @@ module polardot_frame_tx #(
   assign byte_valid_o = busy_q;
   assign byte_o       = (left_q != 0) ? msg_q[7:0] : {1'b0, crc_q};
 
+`ifdef FORMAL
+  // ---------------------------------------------------------------- formal
+  // The properties (formal/prove_frames.py, docs/verification.md): for every
+  // result and notice taken, the bytes that leave are exactly its frame of
+  // docs/formats.md, built here apart from the logic above (the result
+  // sign-extended by arithmetic shifts, the check byte by this block's own
+  // CRC-7), one byte per byte handshake, in order, and nothing else leaves;
+  // byte_valid_o holds until its byte is taken; a result is never taken
+  // while a notice waits.  With POLARDOT_COVER defined the one cover is
+  // asserted false instead.
+  reg f_past_valid = 1'b0;
+  always @(posedge clk_i) f_past_valid <= 1'b1;
+  always @* if (!f_past_valid) assume (!rst_ni);
+
+  function automatic [6:0] f_crc7(input [6:0] crc, input [7:0] b);
+    integer j;
+    begin
+      f_crc7 = crc;
+      for (j = 7; j >= 0; j = j - 1)
+        f_crc7 = {f_crc7[5:0], 1'b0} ^ ({7{f_crc7[6] ^ b[j]}} & 7'b0001001);
+    end
+  endfunction
+
+  localparam integer FMax = 13;  // the longest frame, a status reply
+  wire f_take_res = res_valid_i && res_ready_o;
+  wire f_take_note = note_valid_i && note_ready_o;
+
+  // The frame of what is taken now but its check byte (which the
+  // reference computes as the bytes leave), and its length.
+  reg [8*FMax-1:0] f_frame;
+  reg [3:0] f_len_d;  // with the check byte
+  reg signed [27:0] f_dot, f_shifted;
+  integer f_k;
+  always @* begin
+    f_frame = {8 * FMax{1'b0}};
+    if (f_take_res) begin
+      f_len_d = ResBytes[3:0] + 4'd2;
+      f_frame[7:0] = {2'b10, res_seq_i};
+      f_dot = $signed(res_dot_i);  // sign-extended to 28 bits by the assignment
+      for (f_k = 0; f_k < ResBytes; f_k = f_k + 1) begin
+        f_shifted = f_dot >>> (7 * f_k);
+        f_frame[8*(f_k+1)+:8] = {1'b0, f_shifted[6:0]};
+      end
+    end else begin
+      f_len_d = (note_code_i == 3'd0) ? 4'd13 : 4'd3;
+      f_frame[7:0] = {2'b11, note_seq_i};
+      f_frame[15:8] = {5'd0, note_code_i};
+      for (f_k = 0; f_k < 5; f_k = f_k + 1) begin
+        if (note_code_i == 3'd0) f_frame[16+16*f_k+:16] = {1'b0, counters_i[14*f_k+7+:7], 1'b0,
+                                                           counters_i[14*f_k+:7]};
+      end
+    end
+  end
+
+  reg f_busy_q;  // a frame is leaving
+  reg [8*FMax-1:0] f_exp_q;  // its bytes but the check byte
+  reg [3:0] f_len_q, f_pos_q;  // its length, the byte due
+  reg [6:0] f_crc_q;  // CRC-7 of its bytes sent so far
+  always @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      f_busy_q <= 1'b0;
+      f_exp_q <= {8 * FMax{1'b0}};
+      f_len_q <= 4'd0;
+      f_pos_q <= 4'd0;
+      f_crc_q <= 7'd0;
+    end else if (f_take_res || f_take_note) begin
+      f_busy_q <= 1'b1;
+      f_exp_q <= f_frame;
+      f_len_q <= f_len_d;
+      f_pos_q <= 4'd0;
+      f_crc_q <= 7'd0;
+    end else if (byte_valid_o && byte_ready_i) begin
+      f_pos_q <= f_pos_q + 1'b1;
+      f_crc_q <= f_crc7(f_crc_q, byte_o);
+      if (f_pos_q == f_len_q - 1'b1) f_busy_q <= 1'b0;
+    end
+  end
+
+`ifndef POLARDOT_COVER
+  always @* if (f_past_valid && rst_ni) begin
+    // the properties
+    assert (byte_valid_o == f_busy_q);
+    if (f_busy_q && f_pos_q != f_len_q - 1'b1) assert (byte_o == f_exp_q[8*f_pos_q+:8]);
+    if (f_busy_q && f_pos_q == f_len_q - 1'b1) assert (byte_o == {1'b0, f_crc_q});
+    assert (!(f_take_res && f_take_note));
+    if (f_take_res || f_take_note) assert (!f_busy_q);
+    assert (!(res_ready_o && note_valid_i));
+    // the stage invariants
+    if (f_busy_q) begin
+      assert (f_len_q == ResLen + 4'd1 || f_len_q == NoteLen + 4'd1 || f_len_q == StatusLen + 4'd1);
+      assert (f_pos_q < f_len_q);
+      assert (left_q == f_len_q - 4'd1 - f_pos_q);
+      assert (crc_q == f_crc_q);
+    end
+  end
+  // The bytes still to send in msg_q: with L left, byte j of msg_q is the
+  // frame's byte f_pos_q + j.
+  genvar f_l, f_j;
+  for (f_l = 1; f_l <= MsgBytes; f_l = f_l + 1) begin : g_f_left
+    for (f_j = 0; f_j < f_l; f_j = f_j + 1) begin : g_f_byte
+      always @* if (f_past_valid && rst_ni && f_busy_q && left_q == f_l)
+        assert (msg_q[8*f_j+:8] == f_exp_q[8*(f_pos_q+f_j)+:8]);
+    end
+  end
+`else
+  always @* if (f_past_valid && rst_ni) begin
+`ifdef COVER_RESULT  assert (!(f_busy_q && f_pos_q == f_len_q - 1'b1 && byte_ready_i && f_exp_q[7:6] == 2'b10)); `endif
+`ifdef COVER_STATUS  assert (!(f_busy_q && f_pos_q == 4'd12 && byte_ready_i)); `endif
+`ifdef COVER_NOTICE  assert (!(f_busy_q && f_len_q == 4'd3 && f_pos_q == 4'd2 && byte_ready_i)); `endif
+`ifdef COVER_NEGATIVE  assert (!(f_take_res && res_dot_i[DOT_W-1])); `endif
+  end
+`endif
+`endif
+
 endmodule
 `default_nettype wire
