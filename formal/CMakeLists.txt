@@ -52,11 +52,17 @@ add_test(NAME mutate.sample
                  --out ${PROJECT_BINARY_DIR}/mutate-sample)
 set_tests_properties(mutate.sample PROPERTIES TIMEOUT 600 LABELS mutate)
 
-# The board's frame decoder (formal/prove_frames.py, about 30 s): its
-# properties proved at ANGLE_W 12, 4 and 16, each cover reached, each mutant
-# of formal/frame_mutants.json rejected.
+# The board's frame decoder and encoder (formal/prove_frames.py): their
+# properties proved at three widths each and every cover reached (about
+# 20 s, make test); each mutant of formal/frame_mutants.json rejected (about
+# 50 s, with the long tests: make tidy).
 add_test(NAME formal.frames
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/prove_frames.py
-                 --out ${PROJECT_BINARY_DIR}/formal/frames
+                 --only proof,cover --out ${PROJECT_BINARY_DIR}/formal/frames
                  --json ${PROJECT_BINARY_DIR}/formal/frames.json)
 set_tests_properties(formal.frames PROPERTIES TIMEOUT 600 LABELS formal)
+add_test(NAME formal.frames_mutants
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/prove_frames.py
+                 --only mutant --out ${PROJECT_BINARY_DIR}/formal/frames_mutants
+                 --json ${PROJECT_BINARY_DIR}/formal/frames_mutants.json)
+set_tests_properties(formal.frames_mutants PROPERTIES TIMEOUT 600 LABELS "formal;long")
