@@ -88,7 +88,7 @@ bitstream: deps
 	python3 board/bitstream.py $(BOARD) --out $(BUILD)/board/$(BOARD)
 
 prog: bitstream
-	iceprog $(BUILD)/board/$(BOARD)/polardot_$(BOARD).bin
+	bash board/prog.sh $(BOARD) --bin $(BUILD)/board/$(BOARD)/polardot_$(BOARD).bin
 
 board-check: build
 	cd $(BUILD) && ctest -j $(JOBS) --output-on-failure -L '^board$$'
