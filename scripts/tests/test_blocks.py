@@ -28,7 +28,10 @@ def test_each_block_names_existing_files_and_defines_its_top(name):
 
 
 def test_every_rtl_file_is_in_the_manifest():
+    # In a block's files, or in a fileset no block lists (the board's).
     listed = set(blocks.all_sources(M, relative=True))
+    for name in M["filesets"]:
+        listed |= set(blocks.fileset(M, name))
     on_disk = {os.path.basename(p) for p in glob.glob(os.path.join(blocks.RTL, "*.v"))}
     assert on_disk - listed == set()
 

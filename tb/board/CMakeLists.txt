@@ -33,13 +33,19 @@ endforeach()
 polardot_pty_test(pty_stream_icebreaker stream icebreaker
                   ARGS --random 400 --seed 11 --pause-reads 40:30)
 polardot_pty_test(pty_stream_hx8k stream hx8k
-                  ARGS --random 400 --seed 12 --pause-reads 40:30 --rts-pause 0.02)
+                  ARGS --random 400 --seed 12 --no-corners --pause-reads 40:30 --rts-pause 0.02)
+# docs/board.md's example: examples/vectors_deg.csv through the iCEBreaker
+# top, its CSV equal to examples/vectors_deg.expected.csv.
+polardot_pty_test(pty_example stream icebreaker
+                  ARGS --input ${PROJECT_SOURCE_DIR}/examples/vectors_deg.csv --units deg
+                       --expected ${PROJECT_SOURCE_DIR}/examples/vectors_deg.expected.csv)
 # What the flow control is for: a window of 32 with CTS ignored while RTS
 # pauses the board overflows its vector FIFO; the board drops and reports
 # those vectors (notice 4), polardot-uart resends them, and still every
 # result comes and matches.
 polardot_pty_test(pty_overflow_hx8k stream hx8k
-                  ARGS --random 400 --seed 13 --window 32 --rts-pause 0.02 --ignore-cts --retries 100
+                  ARGS --random 400 --seed 13 --no-corners --window 32 --rts-pause 0.02 --ignore-cts
+                       --retries 100
                        --expect-overflow)
 # The full check: 10^4 vectors through each board.
 polardot_pty_test(pty_stream_full_icebreaker stream icebreaker LABELS board TIMEOUT 1200

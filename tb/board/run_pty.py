@@ -4,9 +4,9 @@
 "Without a board").
 
   stream:   polardot-board-sim --board B, then polardot-uart --device <its pty>
-            on random vectors and the corners; passes when polardot-uart exits 0
+            on random vectors and the corners (or --input FILE); passes when polardot-uart exits 0
             with every result (it checks each against the golden model), its
-            CSV equals polardot-sim's for the same vectors, the board's counters
+            CSV equals polardot-sim's for the same vectors (or --expected), the board's counters
             are as expected and the bridge saw no framing error.
   frames:   raw frames written to the pty by this script: a good vector, a bad
             check byte, a short frame, a stray byte and a status query; the
@@ -60,8 +60,14 @@ def run_stream(args, work):
     bridge, path = start_bridge(args, os.path.join(work, "bridge.json"))
     out_csv = os.path.join(work, "uart.csv")
     uart_json = os.path.join(work, "uart.json")
-    cmd = [args.uart, "--device", path, "--random", str(args.random), "--seed", str(args.seed),
-           "--corners", "--output", out_csv, "--summary-json", uart_json,
+    if args.input:
+        vectors = [args.input, "--units", args.units]
+    else:
+        vectors = ["--random", str(args.random), "--seed", str(args.seed)]
+        if not args.no_corners:
+            vectors.append("--corners")
+    cmd = [args.uart, "--device", path] + vectors + [
+           "--output", out_csv, "--summary-json", uart_json,
            "--window", str(args.window), "--timeout", "10"]
     if args.pause_reads:
         cmd += ["--pause-reads", args.pause_reads]
@@ -76,9 +82,10 @@ def run_stream(args, work):
         return fail(f"polardot-board-sim exited {rc_bridge}: {bridge_summary}")
     with open(uart_json) as f:
         summary = json.load(f)
-    ref_csv = os.path.join(work, "sim.csv")
-    subprocess.run([args.sim, "--random", str(args.random), "--seed", str(args.seed), "--corners",
-                    "--output", ref_csv], check=True, stderr=subprocess.DEVNULL)
+    ref_csv = args.expected or os.path.join(work, "sim.csv")
+    if not args.expected:
+        subprocess.run([args.sim] + vectors + ["--output", ref_csv], check=True,
+                       stderr=subprocess.DEVNULL)
     with open(out_csv) as a, open(ref_csv) as b:
         if a.read() != b.read():
             return fail(f"{out_csv} differs from polardot-sim's {ref_csv}")
@@ -147,7 +154,11 @@ def main(argv=None):
     p.add_argument("--sim", help="polardot-sim (stream: the reference CSV)")
     p.add_argument("--board", required=True, choices=["icebreaker", "hx8k"])
     p.add_argument("--work", required=True, help="a directory for the run's files")
+    p.add_argument("--input", help="stream: a CSV of vectors instead of --random and the corners")
+    p.add_argument("--units", default="code", help="the --input file's units")
+    p.add_argument("--expected", help="stream: the CSV the results must equal (else polardot-sim's)")
     p.add_argument("--random", type=int, default=500)
+    p.add_argument("--no-corners", action="store_true", help="stream: random vectors only")
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--window", type=int, default=16)
     p.add_argument("--pause-reads", default="")

@@ -10,6 +10,7 @@
 #   netlist.<block>_mutant   the same on a copy with one LUT's output
 #                            inverted: passes only if the bench reports the
 #                            mismatch (the bench can fail)
+# (make test: fig2 and axis_pipe; the other blocks' with the label board)
 # and with the label "board" as well (make board-check, not make test):
 #   netlist.<block>_long     4000 results at 12/12, seed 2, on the netlist
 #                            exactly as write_verilog wrote it (only its top
@@ -59,8 +60,17 @@ function(netlist_tests block widths suffix results seed labels)
                        LABELS "${labels}" TIMEOUT 300 FIXTURES_REQUIRED ${fixture})
 endfunction()
 
+# make test runs the paper's block (fig2) and the wrapper around the
+# pipelined one (axis_pipe, which holds pipe); the others' 12/12 runs are in
+# make board-check with the rest (label board), to keep make test in its
+# 15 minutes.
+set(netlist_quick fig2 axis_pipe)
 foreach(block IN LISTS netlist_blocks)
-  netlist_tests(${block} 12:12 "" 1000 1 netlist)
+  if(block IN_LIST netlist_quick)
+    netlist_tests(${block} 12:12 "" 1000 1 netlist)
+  else()
+    netlist_tests(${block} 12:12 "" 1000 1 "netlist;board")
+  endif()
   # The fuller run, on the file as written, of the 12/12 synthesis above.
   add_test(NAME netlist.${block}_long
            COMMAND python3 ${netlist_py} sim --block ${block} --widths 12:12 ${netlist_sim_tools}

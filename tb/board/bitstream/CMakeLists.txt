@@ -90,5 +90,5 @@ add_test(NAME board.bitstream_mutant_hx8k
          COMMAND python3 ${board_sim_py} hx8k --build ${dir} --out ${dir}/mutant
                  --quick 2 --mutate-prom ${board_golden})
 set_tests_properties(board.bitstream_mutant_hx8k PROPERTIES
-                     TIMEOUT 600 COST 70 ENVIRONMENT "${board_env}"
+                     TIMEOUT 600 COST 70 ENVIRONMENT "${board_env}" LABELS board
                      FIXTURES_REQUIRED bitstream_hx8k)
