@@ -198,7 +198,14 @@ def yosys_script(design, widths, check, rtl_dir, aig):
         # connect -set misses readers of a wire that still has aliases
         # (wire x = p[..]); opt_clean merges them first.
         "opt_clean",
-    ] + probe_connections(design, widths, check) + [
+    ] + probe_connections(design, widths, check) + aiger_steps(aig)) + "\n"
+
+
+def aiger_steps(aig):
+    """A flattened design with its assertions to an AIGER model for ABC:
+    the asynchronous resets made synchronous, undriven bits free, the
+    registers without reset starting at 0 unless free (-zinit)."""
+    return [
         "async2sync",
         "dffunmap",
         "setundef -anyseq -undriven",
@@ -208,7 +215,7 @@ def yosys_script(design, widths, check, rtl_dir, aig):
         "abc -g AND -fast",
         "opt_clean",
         "write_aiger -zinit %s" % aig,
-    ]) + "\n"
+    ]
 
 
 def run(cmd, log, timeout):

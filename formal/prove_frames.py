@@ -34,6 +34,7 @@ import prove  # noqa: E402  (formal/prove.py: run, abc, prove_aig, ASSERTED, Too
 ROOT = prove.ROOT
 RTL = os.path.join(ROOT, "rtl")
 MUTANTS = os.path.join(ROOT, "formal", "frame_mutants.json")
+INCLUDE = "polardot_frame_formal.vh"  # the units' shared formal preamble, in rtl/
 # Each unit: its files, its width parameter and the widths of its proofs
 # (covers and mutants at the first), its covers.  The encoder's first width
 # is COS_W 10, where the result's last byte carries sign-extension bits.
@@ -53,22 +54,14 @@ def yosys_script(unit, rtl_dir, width, defines, aig):
     files = " ".join(os.path.join(rtl_dir, f) for f in UNITS[unit]["files"])
     top = "polardot_" + unit
     return "\n".join([
-        "read_verilog -formal -sv -DFORMAL %s %s" % (" ".join("-D" + d for d in defines), files),
+        "read_verilog -formal -sv -DFORMAL -I%s %s %s" % (rtl_dir, " ".join("-D" + d for d in defines),
+                                                         files),
         "chparam -set %s %d %s" % (UNITS[unit]["param"], width, top),
         "prep -top " + top,
         "flatten",
         # The unit's outputs are not properties: only its assertions are.
         "delete -output o:*",
-        "async2sync",
-        "dffunmap",
-        "setundef -anyseq -undriven",
-        "opt -fast -nosdff -nodffe",
-        "techmap",
-        "opt -fast -nosdff -nodffe",
-        "abc -g AND -fast",
-        "opt_clean",
-        "write_aiger -zinit %s" % aig,
-    ]) + "\n"
+    ] + prove.aiger_steps(aig)) + "\n"
 
 
 def build(work, unit, rtl_dir, width, defines):
@@ -88,7 +81,7 @@ def mutant_rtl(mutant, work):
     """A copy of the unit's files with the mutant's one edit."""
     rtl = os.path.join(work, "rtl")
     os.makedirs(rtl, exist_ok=True)
-    for f in UNITS[mutant["unit"]]["files"]:
+    for f in UNITS[mutant["unit"]]["files"] + [INCLUDE]:
         shutil.copy(os.path.join(RTL, f), rtl)
     target = os.path.join(rtl, mutant["file"])
     with open(target, encoding="utf-8") as f:

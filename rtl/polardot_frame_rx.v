@@ -186,18 +186,7 @@ module polardot_frame_rx #(
   // registers to the reference's, so that k-induction closes.
   // With POLARDOT_COVER defined (cover_vec, ...) the one cover is asserted
   // false instead: a counterexample is a trace that reaches it.
-  reg f_past_valid = 1'b0;
-  always @(posedge clk_i) f_past_valid <= 1'b1;
-  always @* if (!f_past_valid) assume (!rst_ni);
-
-  function automatic [6:0] f_crc7(input [6:0] crc, input [7:0] b);
-    integer j;
-    begin
-      f_crc7 = crc;
-      for (j = 7; j >= 0; j = j - 1)
-        f_crc7 = {f_crc7[5:0], 1'b0} ^ ({7{f_crc7[6] ^ b[j]}} & 7'b0001001);
-    end
-  endfunction
+`include "polardot_frame_formal.vh"
 
   reg f_in_q, f_query_q;  // the reference: inside a frame, of which kind
   reg [5:0] f_seq_q;

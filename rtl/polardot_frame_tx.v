@@ -132,18 +132,7 @@ module polardot_frame_tx #(
   // byte_valid_o holds until its byte is taken; a result is never taken
   // while a notice waits.  With POLARDOT_COVER defined the one cover is
   // asserted false instead.
-  reg f_past_valid = 1'b0;
-  always @(posedge clk_i) f_past_valid <= 1'b1;
-  always @* if (!f_past_valid) assume (!rst_ni);
-
-  function automatic [6:0] f_crc7(input [6:0] crc, input [7:0] b);
-    integer j;
-    begin
-      f_crc7 = crc;
-      for (j = 7; j >= 0; j = j - 1)
-        f_crc7 = {f_crc7[5:0], 1'b0} ^ ({7{f_crc7[6] ^ b[j]}} & 7'b0001001);
-    end
-  endfunction
+`include "polardot_frame_formal.vh"
 
   localparam integer FMax = 13;  // the longest frame, a status reply
   wire f_take_res = res_valid_i && res_ready_o;
