@@ -49,6 +49,20 @@ REF_MHZ = 12.0  # the oscillator of both boards
 BAUD_TOLERANCE = 0.02  # largest relative error of the UART bit time
 TOOLS = ("yosys", "nextpnr-ice40", "icepack", "icetime", "icepll")
 
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+import blocks  # noqa: E402  (scripts/blocks.py: rtl/blocks.json, the one list of the RTL)
+
+
+def board_rtl():
+    """The RTL every board top needs, from the manifest: the files of the
+    AXI4-Stream wrapper's block (axis_fig2) and the fileset board, each once
+    (as sim/board/CMakeLists.txt builds the tops in Verilator)."""
+    m = blocks.load()
+    files = blocks.sources(m, "axis_fig2")
+    files += [os.path.join(blocks.RTL, f) for f in blocks.fileset(m, "board")
+              if os.path.join(blocks.RTL, f) not in files]
+    return files
+
 
 class ToolError(Exception):
     """A tool failed to run or gave output that could not be read."""
@@ -73,7 +87,7 @@ def board_config(name, path=BOARDS):
     cfg = dict(boards[name])
     cfg["name"] = name
     cfg["pcf"] = os.path.join(ROOT, cfg["pcf"])
-    cfg["files"] = [os.path.join(ROOT, f) for f in cfg["files"]]
+    cfg["files"] = [os.path.join(ROOT, f) for f in cfg["files"]] + board_rtl()
     return cfg
 
 
