@@ -7,6 +7,7 @@
 #   bench/    polardot-bench and its variants                    polardot_bench
 #   verify/   polardot-verify, the exhaustive sweep              polardot_verify
 #   systemc/  polardot-sim-sc and the TLM-2.0 targets
+#   shade/    the shader Verilated and its driver                polardot_shade_sim
 # Headers are included by room: "harness/stream.hpp".
 
 # polardot_sim_library(NAME SOURCES... LINKS targets...)
@@ -35,6 +36,7 @@ if(TARGET polardot_vmodels)
   add_subdirectory(verify)
   add_subdirectory(systemc)
   add_subdirectory(board)
+  add_subdirectory(shade)
 endif()
 
 # Everything of sim/ for the tests (tb/).

@@ -20,6 +20,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "harness/trace_window.hpp"
 
@@ -43,12 +44,17 @@ public:
     // prom_file: PROM1's table, passed to the model as +polardot_prom=<path>
     // before its first eval (the initial block of rtl/polardot_rom.v reads
     // it); "" leaves the model with the PROM_FILE it was built with.
-    explicit Harness(bool tracing_allowed = false, const std::string& prom_file = {})
+    // plusargs: more "+name=value" arguments for the model (the shader's
+    // tables: +polardot_bump=, +polardot_spec=, rtl/polardot_ram.v).
+    explicit Harness(bool tracing_allowed = false, const std::string& prom_file = {},
+                     const std::vector<std::string>& plusargs = {})
         : context_(std::make_unique<VerilatedContext>()), tracing_allowed_(tracing_allowed) {
-        if (!prom_file.empty()) {
-            const std::string arg = "+polardot_prom=" + prom_file;
-            const char* args[] = {arg.c_str()};
-            context_->commandArgsAdd(1, args);
+        std::vector<std::string> args;
+        if (!prom_file.empty()) args.push_back("+polardot_prom=" + prom_file);
+        args.insert(args.end(), plusargs.begin(), plusargs.end());
+        for (const std::string& arg : args) {
+            const char* argv[] = {arg.c_str()};
+            context_->commandArgsAdd(1, argv);
         }
         // $value$plusargs reads the thread's context: make it this one.
         Verilated::threadContextp(context_.get());
