@@ -33,7 +33,8 @@ help:
 	@echo "               with the Fig. 2 view (rtl/polardot_fig2.gtkw) when a display is there"
 	@echo "  make wave-fst  the same as FST"
 	@echo "  make wave-png  regenerate docs/wave.png (GTKWave under Xvfb)"
-	@echo "  make prom    regenerate the PROM1 tables in rtl/prom/ from the golden model"
+	@echo "  make prom    regenerate the PROM1 tables and the shader's bump and specular tables"
+	@echo "               in rtl/prom/ from the golden model's generators"
 	@echo "  make lint    verilator --lint-only -Wall on all RTL"
 	@echo "  make synth   Yosys synth_ice40 on both blocks (Fig. 2 and pipelined); resources and checks"
 	@echo "  make render  the README's picture: a 512x512 bump-mapped torus through the RTL,"
@@ -167,6 +168,10 @@ prom: configure
 	  f=rtl/prom/$$($(PROM) --angle-w $$a --cos-w $$c --name); \
 	  $(PROM) --angle-w $$a --cos-w $$c -o $$f && echo "wrote $$f"; \
 	done
+	cmake --build $(BUILD) --target polardot-shader-tables -j $(JOBS)
+	$(BUILD)/polardot-shader-tables --bump rtl/prom/polardot_shader_bump_b5_p8.hex \
+	  --spec rtl/prom/polardot_shader_spec_s10.hex && \
+	  echo "wrote rtl/prom/polardot_shader_bump_b5_p8.hex rtl/prom/polardot_shader_spec_s10.hex"
 
 lint:
 	@bash scripts/lint.sh

@@ -1,11 +1,28 @@
 # SPDX-License-Identifier: Apache-2.0
 # polardot-render (docs/render.md): a bump-mapped scene shaded with every dot
 # product through a Verilated block, its reference and error map as PNG.
+# polardot-shade (docs/shader.md): the same scene's G-buffer through the
+# Verilated shader, every pixel checked against the shader's model, and
+# shown live in an SDL2 window (--window) when SDL2 is there.
 find_package(PNG REQUIRED)
+find_package(SDL2 QUIET)
 add_library(polardot_render STATIC src/image.cpp src/render.cpp)
 target_include_directories(polardot_render PUBLIC include)
 target_link_libraries(polardot_render PUBLIC polardot_harness polardot_vmodels
                       PNG::PNG PRIVATE polardot_warnings)
 add_executable(polardot-render polardot_render.cpp)
 target_link_libraries(polardot-render PRIVATE polardot_render CLI11::CLI11 polardot_warnings)
-install(TARGETS polardot-render RUNTIME DESTINATION bin)
+
+add_library(polardot_shade STATIC src/shade.cpp src/window.cpp)
+target_link_libraries(polardot_shade PUBLIC polardot_render polardot_shade_sim
+                      PRIVATE polardot_warnings)
+if(SDL2_FOUND)
+  target_compile_definitions(polardot_shade PRIVATE POLARDOT_HAVE_SDL2=1)
+  target_link_libraries(polardot_shade PRIVATE SDL2::SDL2)
+else()
+  message(STATUS "SDL2 not found: polardot-shade --window is not built (Debian: libsdl2-dev)")
+  target_compile_definitions(polardot_shade PRIVATE POLARDOT_HAVE_SDL2=0)
+endif()
+add_executable(polardot-shade polardot_shade.cpp)
+target_link_libraries(polardot-shade PRIVATE polardot_shade CLI11::CLI11 polardot_warnings)
+install(TARGETS polardot-render polardot-shade RUNTIME DESTINATION bin)

@@ -169,6 +169,20 @@ std::uint8_t to_byte(double linear) {
 
 }  // namespace
 
+std::vector<GeometrySample> scene_geometry(Scene scene, int size) {
+    std::vector<GeometrySample> out(static_cast<std::size_t>(size) * size);
+    for (int py = 0; py < size; ++py) {
+        for (int px = 0; px < size; ++px) {
+            const double x = 2.0 * (px + 0.5) / size - 1.0, y = 1.0 - 2.0 * (py + 0.5) / size;
+            const auto hit = intersect(scene, x, y);
+            if (!hit) continue;
+            const Polar n = to_polar(hit->normal);
+            out[static_cast<std::size_t>(py) * size + px] = {true, n.alpha, n.beta, hit->u, hit->v};
+        }
+    }
+    return out;
+}
+
 std::uint32_t angle_code(double rad) {
     // The contract's conversion (docs/formats.md, "Angles"), the CLI's too.
     const std::optional<std::uint32_t> code = angle_to_code(kWidths, rad, AngleUnit::radians);
@@ -198,13 +212,13 @@ RenderResult render(const RenderOptions& o, Engine engine, const Progress& progr
     std::vector<AngleVector> pairs;
     const bool ct = o.shading == Shading::cook_torrance;
     const int per_pixel = ct ? 5 : 2;
+    const std::vector<GeometrySample> geometry = scene_geometry(o.scene, o.size);
     for (int py = 0; py < o.size; ++py) {
         for (int px = 0; px < o.size; ++px) {
-            const double x = 2.0 * (px + 0.5) / o.size - 1.0, y = 1.0 - 2.0 * (py + 0.5) / o.size;
-            const auto hit = intersect(o.scene, x, y);
-            if (!hit) continue;
-            const Polar n = to_polar(hit->normal);
-            const Bump b = bump_at(o, hit->u, hit->v);
+            const GeometrySample& g = geometry[static_cast<std::size_t>(py) * o.size + px];
+            if (!g.hit) continue;
+            const Polar n{g.alpha, g.beta};
+            const Bump b = bump_at(o, g.u, g.v);
             const std::uint32_t na = angle_code(n.alpha + o.bump * b.dv / 64.0);
             const std::uint32_t nb = angle_code(n.beta + o.bump * b.du / 64.0);
             lit.push_back(static_cast<std::size_t>(py) * o.size + px);

@@ -43,6 +43,16 @@ using Progress = std::function<void(std::uint64_t done, std::uint64_t total)>;
 
 RenderResult render(const RenderOptions& options, Engine engine, const Progress& progress = {});
 
+// What the camera sees through each pixel (row-major, size x size): whether
+// it hits the surface, the normal's polar angles by eq. (4) in radians, and
+// the texture coordinates u, v in [0, 1).  The G-buffer of polardot-shade.
+struct GeometrySample {
+    bool hit = false;
+    double alpha = 0, beta = 0;
+    double u = 0, v = 0;
+};
+std::vector<GeometrySample> scene_geometry(Scene scene, int size);
+
 // Angle code of an angle in radians at ANGLE_W = 12: round, then modulo.
 std::uint32_t angle_code(double radians);
 
