@@ -126,7 +126,8 @@ module polardot_shader #(
   localparam integer B = BUMP_LOG2;
   localparam integer P = PERT_W;
   localparam integer S = SPEC_A;
-  // The unit's latency (each unit's header gives its own).
+  // The unit's latency: every unit takes DL = 7 enabled clocks from its
+  // inputs to nl_o, nh_o (each unit's header shows its stages).
   localparam integer DL = 7;
   // Stages: P0 input, P1 bump read, P2 perturbed, P3..P(2+DL) the unit,
   // then clamp (CL), light (CL + 1), colour (CO), out (OU).
@@ -145,6 +146,9 @@ module polardot_shader #(
   wire [   7:0] spec_wdata;
   wire          latch;
   wire          sof_taken;
+  wire            in_valid;  // the input skid offers a pixel
+  wire [IN_W+1:0] in_word;  // {tlast, tuser, tdata}
+  wire            in_sof = in_word[IN_W];  // it starts a frame
   polardot_shader_regs #(
       .ANGLE_W  (ANGLE_W),
       .COS_W    (COS_W),
@@ -172,6 +176,7 @@ module polardot_shader #(
       .s_axil_rready (s_axil_rready),
       .s_axil_rdata  (s_axil_rdata),
       .s_axil_rresp  (s_axil_rresp),
+      .hold_i        (in_valid && in_sof),
       .latch_i       (latch),
       .sof_taken_i   (sof_taken),
       .busy_i        (busy),
@@ -188,8 +193,6 @@ module polardot_shader #(
   );
 
   // ------------------------------------------------------ the input
-  wire            in_valid;
-  wire [IN_W+1:0] in_word;  // {tlast, tuser, tdata}
   wire            in_ready;
   polardot_skid #(
       .WIDTH(IN_W + 2)
@@ -208,7 +211,6 @@ module polardot_shader #(
   reg  [NST-1:0] sof_q, eol_q, fg_q;  // each stage's sideband
   wire           out_ready;  // the output skid takes a word
   wire           adv = !(valid_q[OU] && !out_ready);  // every stage moves
-  wire           in_sof = in_word[IN_W];
   wire           pipe_empty = ~|valid_q;
 
   // The latch: a start of frame with pending writes waits for the pipeline
@@ -317,6 +319,47 @@ module polardot_shader #(
       polardot_shader_dot7 #(
           .ANGLE_W  (ANGLE_W),
           .COS_W    (COS_W),
+          .PROM_FILE(PROM_FILE)
+      ) u_dot (
+          .clk_i    (clk_i),
+          .rst_ni   (rst_ni),
+          .en_i     (adv),
+          .load_i   (latch),
+          .busy_o   (busy),
+          .alpha_i  (alpha_p_q),
+          .beta_i   (beta_p_q),
+          .alpha_l_i(al),
+          .beta_l_i (bl),
+          .alpha_h_i(ah),
+          .beta_h_i (bh),
+          .nl_o     (nl),
+          .nh_o     (nh)
+      );
+    end else if (UNIT == 1) begin : g_unit_ikedo
+      polardot_shader_dot_ikedo #(
+          .ANGLE_W  (ANGLE_W),
+          .COS_W    (COS_W),
+          .PROM_FILE(PROM_FILE)
+      ) u_dot (
+          .clk_i    (clk_i),
+          .rst_ni   (rst_ni),
+          .en_i     (adv),
+          .load_i   (latch),
+          .busy_o   (busy),
+          .alpha_i  (alpha_p_q),
+          .beta_i   (beta_p_q),
+          .alpha_l_i(al),
+          .beta_l_i (bl),
+          .alpha_h_i(ah),
+          .beta_h_i (bh),
+          .nl_o     (nl),
+          .nh_o     (nh)
+      );
+    end else begin : g_unit_cart
+      polardot_shader_dot_cart #(
+          .ANGLE_W  (ANGLE_W),
+          .COS_W    (COS_W),
+          .PIXEL_LH (PIXEL_LH),
           .PROM_FILE(PROM_FILE)
       ) u_dot (
           .clk_i    (clk_i),

@@ -9,8 +9,11 @@
 //   AR ----------------------------------> INFO, pending set, STATUS ----> R
 //   latch_i: active set <= pending set (the shader's start of frame)
 //
-// A write is committed on the edge that raises bvalid; one committed on the
-// latch edge stays pending for the next latch.  The host may have one write
+// A write is committed on the edge that raises bvalid.  While a start of
+// frame waits inside the shader (hold_i, from the clock its pixel is
+// transferred until it is taken in), no write commits: so every write
+// whose response came before that transfer belongs to its frame, and every
+// later one to the next.  The host may have one write
 // and one read outstanding; AW and W may come in any order.
 //
 // Parameters
@@ -21,6 +24,8 @@
 //   clk_i, rst_ni        1          clock, asynchronous reset (active low)
 //   s_axil_*                        AXI4-Lite slave: 14-bit byte addresses,
 //                                   32-bit data, wstrb, OKAY/SLVERR/DECERR
+//   hold_i               1          commit no write this clock (a start of frame
+//                                   waits inside the shader)
 //   latch_i              1          copy the pending set into the active set
 //   sof_taken_i          1          a start-of-frame pixel was taken (STATUS)
 //   busy_i               1          the unit reloads its tables (STATUS)
@@ -61,6 +66,7 @@ module polardot_shader_regs #(
     input  wire                   s_axil_rready,
     output wire [           31:0] s_axil_rdata,
     output wire [            1:0] s_axil_rresp,
+    input  wire                   hold_i,
     input  wire                   latch_i,
     input  wire                   sof_taken_i,
     input  wire                   busy_i,
@@ -136,7 +142,7 @@ module polardot_shader_regs #(
   assign s_axil_bvalid  = bvalid_q;
   assign s_axil_bresp   = bresp_q;
 
-  wire        do_write = aw_full_q && w_full_q && !bvalid_q;  // commits on this edge
+  wire        do_write = aw_full_q && w_full_q && !bvalid_q && !hold_i;  // commits on this edge
   wire [11:0] wword = awaddr_q[13:2];
   wire        w_table = awaddr_q[13] && (awaddr_q[12:2] >> (SPEC_A + 1)) == 11'd0;
   wire        w_bank = awaddr_q[2+SPEC_A];  // SPEC[bank][i]: bank

@@ -16,7 +16,7 @@ polardot_manifest_header(${PROJECT_BINARY_DIR}/generated/polardot/manifest.hpp)
 add_library(polardot_test_env INTERFACE)
 target_include_directories(polardot_test_env INTERFACE ${PROJECT_BINARY_DIR}/generated)
 set(tool_defs "")
-foreach(tool IN ITEMS sim sim-sc prom accuracy render bench verify uart)
+foreach(tool IN ITEMS sim sim-sc prom accuracy render bench verify uart shade shader-tables)
   string(TOUPPER ${tool} upper)
   string(REPLACE "-" "_" upper ${upper})
   list(APPEND tool_defs POLARDOT_${upper}_EXE="$<TARGET_FILE:polardot-${tool}>")
@@ -33,7 +33,8 @@ target_compile_definitions(polardot_test_env INTERFACE ${tool_defs}
     POLARDOT_ICARUS_TB="${PROJECT_SOURCE_DIR}/tb/rtl/icarus/tb_polardot.v"
     POLARDOT_IVERILOG="${IVERILOG}" POLARDOT_VVP="${VVP}")
 add_custom_target(polardot_tools DEPENDS polardot-sim polardot-sim-sc polardot-prom
-                  polardot-accuracy polardot-render polardot-bench polardot-verify polardot-uart)
+                  polardot-accuracy polardot-render polardot-bench polardot-verify polardot-uart
+                  polardot-shade polardot-shader-tables)
 
 # polardot_catch_test(NAME AREA SOURCES... [LINKS targets...] [TIMEOUT s]):
 # a Catch2 program whose cases become the CTest tests AREA.<case>.
@@ -63,3 +64,4 @@ add_subdirectory(cocotb)
 add_subdirectory(netlist)
 add_subdirectory(uart)
 add_subdirectory(board)
+add_subdirectory(shade)

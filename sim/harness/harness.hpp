@@ -52,10 +52,11 @@ public:
         std::vector<std::string> args;
         if (!prom_file.empty()) args.push_back("+polardot_prom=" + prom_file);
         args.insert(args.end(), plusargs.begin(), plusargs.end());
-        for (const std::string& arg : args) {
-            const char* argv[] = {arg.c_str()};
-            context_->commandArgsAdd(1, argv);
-        }
+        // Even none: a model whose ROMs ask for a plusarg aborts unless the
+        // context has been given its arguments.
+        std::vector<const char*> argv;
+        for (const std::string& arg : args) argv.push_back(arg.c_str());
+        context_->commandArgsAdd(static_cast<int>(argv.size()), argv.data());
         // $value$plusargs reads the thread's context: make it this one.
         Verilated::threadContextp(context_.get());
         context_->traceEverOn(tracing_allowed);
