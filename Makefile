@@ -8,7 +8,7 @@ PROM    := $(BUILD)/polardot-prom
 SEED    ?= 1
 RANDOM_VECTORS ?= 100000
 
-.PHONY: help deps venv configure build test tidy bitstream prog board-check test-sanitize fuzz formal mutate narrow soak sim sim-sc wave wave-fst wave-png prom lint synth report render bench verify-exhaustive docs docs-check clean
+.PHONY: help deps venv configure build test shade tidy bitstream prog board-check test-sanitize fuzz formal mutate narrow soak sim sim-sc wave wave-fst wave-png prom lint synth report render bench verify-exhaustive docs docs-check clean
 
 help:
 	@echo "polardot make targets:"
@@ -20,6 +20,8 @@ help:
 	@echo "  make mutate  the mutation score: 400 mutants of the RTL through lint, Icarus, formal, Verilator"
 	@echo "  make soak    10^7 vectors through each design under bursty stalls (SOAK_VECTORS=...)"
 	@echo "  make sim-sc  the same stream through the SystemC bench (sc_clock, driver and monitor threads)"
+	@echo "  make shade   the torus's G-buffer through the Verilated Blinn shader, every pixel checked"
+	@echo "               against its model; PNG and PSNR (UNIT=paper7|ikedo|cartesian, docs/shader.md)"
 	@echo "  make test    build and run every test but the long ones (CTest: Catch2, SystemC, Icarus, formal,"
 	@echo "               cocotb, FuseSoC, the Python package, the install, lint, synthesis check)"
 	@echo "  make tidy    the long tests: clang-tidy on every C++ file, the formal mutants, the PyPI toolchain,"
@@ -105,6 +107,18 @@ sim: build
 	$(SIM) --corners --random $(RANDOM_VECTORS) --seed $(SEED) \
 	  --vcd $(BUILD)/sim.vcd --trace-to 100
 	@echo "waveform of the first 100 clocks: $(BUILD)/sim.vcd  (gtkwave $(BUILD)/sim.vcd)"
+
+# The paper's application: the torus's G-buffer through the Verilated
+# shader (rtl/polardot_shader.v, UNIT=paper7|ikedo|cartesian), every pixel
+# checked against the shader's model; builds only what it needs.
+SHADE_DIR ?= $(BUILD)/shade
+UNIT ?= paper7
+shade: configure
+	cmake --build $(BUILD) --target polardot-shade -j $(JOBS)
+	@mkdir -p $(SHADE_DIR)
+	$(BUILD)/polardot-shade --unit $(UNIT) --size 256 -o $(SHADE_DIR)/torus-$(UNIT).png \
+	  --reference $(SHADE_DIR)/torus-reference.png
+	@echo "frame: $(SHADE_DIR)/torus-$(UNIT).png, double-precision Blinn: $(SHADE_DIR)/torus-reference.png"
 
 sim-sc: build
 	$(BUILD)/polardot-sim-sc --corners --random $(RANDOM_VECTORS) --seed $(SEED) \

@@ -6,15 +6,20 @@
 # shown live in an SDL2 window (--window) when SDL2 is there.
 find_package(PNG REQUIRED)
 find_package(SDL2 QUIET)
-add_library(polardot_render STATIC src/image.cpp src/render.cpp)
-target_include_directories(polardot_render PUBLIC include)
-target_link_libraries(polardot_render PUBLIC polardot_harness polardot_vmodels
-                      PNG::PNG PRIVATE polardot_warnings)
+# The scenes and PNG images, which both tools use; the shader's tool does not
+# need the blocks' Verilated models (make shade builds only its own).
+add_library(polardot_scene STATIC src/image.cpp src/scene.cpp)
+target_include_directories(polardot_scene PUBLIC include)
+target_link_libraries(polardot_scene PUBLIC polardot_golden polardot_common PNG::PNG
+                      PRIVATE polardot_warnings)
+add_library(polardot_render STATIC src/render.cpp)
+target_link_libraries(polardot_render PUBLIC polardot_scene polardot_harness polardot_vmodels
+                      PRIVATE polardot_warnings)
 add_executable(polardot-render polardot_render.cpp)
 target_link_libraries(polardot-render PRIVATE polardot_render CLI11::CLI11 polardot_warnings)
 
 add_library(polardot_shade STATIC src/shade.cpp src/window.cpp)
-target_link_libraries(polardot_shade PUBLIC polardot_render polardot_shade_sim
+target_link_libraries(polardot_shade PUBLIC polardot_scene polardot_shade_sim
                       PRIVATE polardot_warnings)
 if(SDL2_FOUND)
   target_compile_definitions(polardot_shade PRIVATE POLARDOT_HAVE_SDL2=1)

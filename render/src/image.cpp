@@ -3,8 +3,11 @@
 
 #include <png.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -136,6 +139,35 @@ HeightMap read_grey_png(const std::string& path) {
     }
     png_destroy_read_struct(&png, &info, nullptr);
     return map;
+}
+
+double psnr(const RgbImage& a, const RgbImage& b) {
+    if (a.rgb.size() != b.rgb.size()) throw std::invalid_argument("psnr: sizes differ");
+    double sum = 0;
+    for (std::size_t i = 0; i < a.rgb.size(); ++i) {
+        const double e = static_cast<double>(a.rgb[i]) - b.rgb[i];
+        sum += e * e;
+    }
+    if (sum == 0) return std::numeric_limits<double>::infinity();
+    return 10.0 * std::log10(255.0 * 255.0 / (sum / static_cast<double>(a.rgb.size())));
+}
+
+int worst_difference(const RgbImage& a, const RgbImage& b) {
+    int worst = 0;
+    for (std::size_t i = 0; i < a.rgb.size(); ++i)
+        worst = std::max(worst, std::abs(a.rgb[i] - b.rgb[i]));
+    return worst;
+}
+
+RgbImage error_map(const RgbImage& a, const RgbImage& b, int gain) {
+    RgbImage e(a.width, a.height);
+    for (std::size_t i = 0; i < a.rgb.size(); i += 3) {
+        int m = 0;
+        for (int c = 0; c < 3; ++c) m = std::max(m, std::abs(a.rgb[i + c] - b.rgb[i + c]));
+        const auto v = static_cast<std::uint8_t>(std::min(255, m * gain));
+        e.rgb[i] = e.rgb[i + 1] = e.rgb[i + 2] = v;
+    }
+    return e;
 }
 
 }  // namespace polardot::render

@@ -12,94 +12,14 @@
 #include "harness/stream.hpp"
 #include "polardot/angles.hpp"
 #include "polardot/reference.hpp"
+#include "vec.hpp"
 
 namespace polardot::render {
 
 namespace {
 
 constexpr Widths kWidths{12, 12};
-constexpr double kPi = 3.14159265358979323846;
-
-using Vec = Vec3;  // golden/include/polardot/reference.hpp
-Vec operator+(Vec a, Vec b) {
-    return {a.x + b.x, a.y + b.y, a.z + b.z};
-}
-Vec operator-(Vec a, Vec b) {
-    return {a.x - b.x, a.y - b.y, a.z - b.z};
-}
-Vec operator*(double s, Vec a) {
-    return {s * a.x, s * a.y, s * a.z};
-}
-double length(Vec a) {
-    return std::sqrt(a.x * a.x + a.y * a.y + a.z * a.z);
-}
-Vec normalize(Vec a) {
-    return (1.0 / length(a)) * a;
-}
-
-// Polar angles of a unit vector by eq. (4): y = sin a, x = cos a sin b, z = cos a cos b.
-struct Polar {
-    double alpha, beta;
-};
-Polar to_polar(Vec n) {
-    return {std::asin(std::clamp(n.y, -1.0, 1.0)), std::atan2(n.x, n.z)};
-}
-Vec from_polar(double alpha, double beta) {
-    return polar_to_cartesian(alpha, beta);
-}
-double radians(double degrees) {
-    return degrees * kPi / 180.0;
-}
-
-// A surface point seen through pixel (px, py): its normal and texture coordinates.
-struct Hit {
-    Vec normal;
-    double u, v;
-};
-
-std::optional<Hit> intersect(Scene scene, double x, double y) {
-    switch (scene) {
-        case Scene::sphere: {
-            const double r = 0.9, rr = x * x + y * y;
-            if (rr >= r * r) return std::nullopt;
-            const Vec n = normalize({x, y, std::sqrt(r * r - rr)});
-            return Hit{n, 0.5 + std::atan2(n.x, n.z) / (2 * kPi), 0.5 - std::asin(n.y) / kPi};
-        }
-        case Scene::plane: {
-            // A plane tilted back by 40 degrees, filling the view.
-            const Vec n = from_polar(radians(40.0), 0.0);
-            return Hit{n, 0.25 * (x + 1.0), 0.25 * (y + 1.0) / std::cos(radians(40.0))};
-        }
-        case Scene::torus: {
-            // Torus R = 0.55, r = 0.28 in a plane tilted by 60 degrees about x;
-            // sphere tracing along the ray (x, y, 2) -> -z.
-            const double big = 0.55, small = 0.28, c = std::cos(radians(60.0)),
-                         s = std::sin(radians(60.0));
-            auto local = [&](Vec p) { return Vec{p.x, c * p.y - s * p.z, s * p.y + c * p.z}; };
-            auto sdf = [&](Vec q) {
-                const double ring = std::sqrt(q.x * q.x + q.z * q.z) - big;
-                return std::sqrt(ring * ring + q.y * q.y) - small;
-            };
-            double t = 0.0;
-            for (int i = 0; i < 200 && t < 4.0; ++i) {
-                const Vec q = local({x, y, 2.0 - t});
-                const double d = sdf(q);
-                if (d < 1e-7) {
-                    const double len = std::sqrt(q.x * q.x + q.z * q.z);
-                    const Vec centre{big * q.x / len, 0.0, big * q.z / len};
-                    const Vec nl = normalize(q - centre);
-                    const Vec n{nl.x, c * nl.y + s * nl.z,
-                                -s * nl.y + c * nl.z};  // back to view space
-                    return Hit{n, 0.5 + std::atan2(q.z, q.x) / (2 * kPi),
-                               0.5 + std::atan2(q.y, len - big) / (2 * kPi)};
-                }
-                t += d;
-            }
-            return std::nullopt;
-        }
-    }
-    return std::nullopt;
-}
+using Vec = Vec3;
 
 // Height and its gradient in (u, v).
 struct Bump {
@@ -168,20 +88,6 @@ std::uint8_t to_byte(double linear) {
 }
 
 }  // namespace
-
-std::vector<GeometrySample> scene_geometry(Scene scene, int size) {
-    std::vector<GeometrySample> out(static_cast<std::size_t>(size) * size);
-    for (int py = 0; py < size; ++py) {
-        for (int px = 0; px < size; ++px) {
-            const double x = 2.0 * (px + 0.5) / size - 1.0, y = 1.0 - 2.0 * (py + 0.5) / size;
-            const auto hit = intersect(scene, x, y);
-            if (!hit) continue;
-            const Polar n = to_polar(hit->normal);
-            out[static_cast<std::size_t>(py) * size + px] = {true, n.alpha, n.beta, hit->u, hit->v};
-        }
-    }
-    return out;
-}
 
 std::uint32_t angle_code(double rad) {
     // The contract's conversion (docs/formats.md, "Angles"), the CLI's too.
@@ -270,35 +176,6 @@ RenderResult render(const RenderOptions& o, Engine engine, const Progress& progr
         }
     }
     return r;
-}
-
-double psnr(const RgbImage& a, const RgbImage& b) {
-    if (a.rgb.size() != b.rgb.size()) throw std::invalid_argument("psnr: sizes differ");
-    double sum = 0;
-    for (std::size_t i = 0; i < a.rgb.size(); ++i) {
-        const double e = static_cast<double>(a.rgb[i]) - b.rgb[i];
-        sum += e * e;
-    }
-    if (sum == 0) return std::numeric_limits<double>::infinity();
-    return 10.0 * std::log10(255.0 * 255.0 / (sum / static_cast<double>(a.rgb.size())));
-}
-
-int worst_difference(const RgbImage& a, const RgbImage& b) {
-    int worst = 0;
-    for (std::size_t i = 0; i < a.rgb.size(); ++i)
-        worst = std::max(worst, std::abs(a.rgb[i] - b.rgb[i]));
-    return worst;
-}
-
-RgbImage error_map(const RgbImage& a, const RgbImage& b, int gain) {
-    RgbImage e(a.width, a.height);
-    for (std::size_t i = 0; i < a.rgb.size(); i += 3) {
-        int m = 0;
-        for (int c = 0; c < 3; ++c) m = std::max(m, std::abs(a.rgb[i + c] - b.rgb[i + c]));
-        const auto v = static_cast<std::uint8_t>(std::min(255, m * gain));
-        e.rgb[i] = e.rgb[i + 1] = e.rgb[i + 2] = v;
-    }
-    return e;
 }
 
 }  // namespace polardot::render

@@ -6,3 +6,4 @@ add_test(NAME shade.tables_committed
          COMMAND $<TARGET_FILE:polardot-shader-tables> --check
                  --bump ${POLARDOT_SHADER_BUMP} --spec ${POLARDOT_SHADER_SPEC})
 set_tests_properties(shade.tables_committed PROPERTIES LABELS shade)
+polardot_catch_test(test_shade_tool shade SOURCES test_shade_tool.cpp LINKS polardot_shade)

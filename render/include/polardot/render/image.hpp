@@ -30,4 +30,11 @@ struct HeightMap {
 void write_png(const std::string& path, const RgbImage& image);
 HeightMap read_grey_png(const std::string& path);
 
+// PSNR of a against b over every colour byte, in dB (infinite when equal),
+// and the largest difference of one byte.
+double psnr(const RgbImage& a, const RgbImage& b);
+int worst_difference(const RgbImage& a, const RgbImage& b);
+// |a - b| of each byte times gain, as a grey image (the largest channel).
+RgbImage error_map(const RgbImage& a, const RgbImage& b, int gain);
+
 }  // namespace polardot::render

@@ -11,10 +11,10 @@
 
 #include "polardot/golden.hpp"
 #include "polardot/render/image.hpp"
+#include "polardot/render/scene.hpp"
 
 namespace polardot::render {
 
-enum class Scene { sphere, plane, torus };
 enum class Engine { rtl, golden, exact };  // exact: double precision ("double")
 enum class Shading { blinn, cook_torrance };
 
@@ -43,24 +43,9 @@ using Progress = std::function<void(std::uint64_t done, std::uint64_t total)>;
 
 RenderResult render(const RenderOptions& options, Engine engine, const Progress& progress = {});
 
-// What the camera sees through each pixel (row-major, size x size): whether
-// it hits the surface, the normal's polar angles by eq. (4) in radians, and
-// the texture coordinates u, v in [0, 1).  The G-buffer of polardot-shade.
-struct GeometrySample {
-    bool hit = false;
-    double alpha = 0, beta = 0;
-    double u = 0, v = 0;
-};
-std::vector<GeometrySample> scene_geometry(Scene scene, int size);
 
 // Angle code of an angle in radians at ANGLE_W = 12: round, then modulo.
 std::uint32_t angle_code(double radians);
 
-// PSNR of a against b over every colour byte, in dB (infinite when equal),
-// and the largest difference of one byte.
-double psnr(const RgbImage& a, const RgbImage& b);
-int worst_difference(const RgbImage& a, const RgbImage& b);
-// |a - b| of each byte times gain, as a grey image (the largest channel).
-RgbImage error_map(const RgbImage& a, const RgbImage& b, int gain);
 
 }  // namespace polardot::render

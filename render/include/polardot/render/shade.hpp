@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "polardot/render/image.hpp"
-#include "polardot/render/render.hpp"
+#include "polardot/render/scene.hpp"
 #include "polardot/shader.hpp"
 
 namespace polardot::render {
@@ -26,7 +26,15 @@ struct ShadeOptions {
     double exponent = 32.0;      // Blinn's n, loaded into specular bank 1
     double bump_strength = 16.0; // angle codes per unit slope (the committed table's)
     int tiles_u = 16, tiles_v = 8;  // bump tiles around the surface
-    ShaderConfig material;          // colour, weights, background (L and H are set per frame)
+    // Colour, weights and background (L and H are set per frame): a copper
+    // glaze on a dark ground, as polardot-render's torus.
+    ShaderConfig material = [] {
+        ShaderConfig c;
+        c.base_r = 242, c.base_g = 158, c.base_b = 97;
+        c.ka = 14, c.kd = 112, c.ks = 96;
+        c.bg_r = c.bg_g = c.bg_b = 24;
+        return c;
+    }();
     double stall_in = 0.0, stall_out = 0.0;
     std::uint64_t seed = 1;
     std::string vcd;                // "" : no waveform
