@@ -63,31 +63,39 @@ module polardot_ram #(
   end
 `else
   // As polardot_rom: a plusarg's path is 1024 characters, right-aligned.
+  // The plusarg is looked up only when PLUSARG names one (Icarus refuses a
+  // format that begins with the empty string's NUL).  A file that cannot be
+  // opened stops the simulation: Verilator prints and $stops, Icarus $fatal.
   localparam integer PathBits = 8 * 1024;
-  reg     [PathBits-1:0] path;
   integer                fd;
 `ifdef VERILATOR
 `define POLARDOT_RAM_STOP(file) begin $display("polardot_ram: cannot open the table '%0s'", file); $stop; end
 `else
 `define POLARDOT_RAM_STOP(file) $fatal(1, "polardot_ram: cannot open the table '%0s'", file);
 `endif
-  initial begin
-    if (PLUSARG != "" && $value$plusargs({PLUSARG, "=%s"}, path)) begin
-      fd = $fopen(path, "r");
-      if (fd == 0) `POLARDOT_RAM_STOP(path)
-      else begin
-        $fclose(fd);
-        $readmemh(path, mem);
+`define POLARDOT_RAM_LOAD(file) \
+  begin \
+    fd = $fopen(file, "r"); \
+    if (fd == 0) `POLARDOT_RAM_STOP(file) \
+    else begin \
+      $fclose(fd); \
+      $readmemh(file, mem); \
+    end \
+  end
+  generate
+    if (PLUSARG != "") begin : g_load
+      reg [PathBits-1:0] path;
+      initial begin
+        if ($value$plusargs({PLUSARG, "=%s"}, path)) `POLARDOT_RAM_LOAD(path)
+        else if (MEM_FILE != "") `POLARDOT_RAM_LOAD(MEM_FILE)
       end
-    end else if (MEM_FILE != "") begin
-      fd = $fopen(MEM_FILE, "r");
-      if (fd == 0) `POLARDOT_RAM_STOP(MEM_FILE)
-      else begin
-        $fclose(fd);
-        $readmemh(MEM_FILE, mem);
+    end else begin : g_load
+      initial begin
+        if (MEM_FILE != "") `POLARDOT_RAM_LOAD(MEM_FILE)
       end
     end
-  end
+  endgenerate
+`undef POLARDOT_RAM_LOAD
 `undef POLARDOT_RAM_STOP
 `endif
 

@@ -10,6 +10,7 @@
 #include <string>
 #include <unistd.h>
 
+#include "Vshader_ikedo.h"
 #include "Vshader_paper7.h"
 #include "polardot/angles.hpp"
 #include "polardot/reference.hpp"
@@ -225,6 +226,8 @@ ShadeResult shade(const ShadeOptions& o, const FrameSink& on_frame) {
     switch (o.unit) {
         case ShaderUnit::paper7:
             return run_frames<Vshader_paper7>(o, on_frame);
+        case ShaderUnit::ikedo:
+            return run_frames<Vshader_ikedo>(o, on_frame);
         default:
             break;
     }

@@ -12,6 +12,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -186,6 +187,14 @@ public:
     }
     AxilResult read(std::uint32_t address) {
         return run({}, {AxilOp{false, address, 0, 0xF, 0}}, {}).ops.at(0);
+    }
+
+    // Read STATUS until the unit's reload (busy, bit 1) is over; the reads
+    // it took.  Throws after `limit` reads.
+    int wait_idle(int limit = 100000) {
+        for (int reads = 1; reads <= limit; ++reads)
+            if ((read(shader_reg::kStatus).data & 2U) == 0) return reads;
+        throw std::runtime_error("the shader stayed busy");
     }
 
     std::uint64_t protocol_errors() const { return report_.protocol_errors; }

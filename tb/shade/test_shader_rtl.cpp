@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "Vshader_ikedo.h"
 #include "Vshader_paper7.h"
 #include "polardot/shader.hpp"
 #include "shade/shader_dut.hpp"
@@ -18,11 +19,24 @@
 namespace {
 
 using namespace polardot;
-using Dut = sim::ShaderDut<Vshader_paper7>;
 
-ShaderParams params_paper7() {
+// The Verilated builds (rtl/blocks.json, "shaders"), each with its unit and
+// the clocks its unit spends reloading at a latch (its header says why).
+struct Paper7 {
+    using Model = Vshader_paper7;
+    static constexpr ShaderUnit kUnit = ShaderUnit::paper7;
+    static constexpr std::uint64_t kReload = 0;
+};
+struct Ikedo {
+    using Model = Vshader_ikedo;
+    static constexpr ShaderUnit kUnit = ShaderUnit::ikedo;
+    static constexpr std::uint64_t kReload = (1U << 10) + 7;  // 2^(A-2) + 7
+};
+
+template <class Build>
+ShaderParams params_of() {
     ShaderParams p;
-    p.unit = ShaderUnit::paper7;
+    p.unit = Build::kUnit;
     return p;
 }
 
@@ -93,13 +107,15 @@ void check_frames(const ShaderModel& model, const std::vector<ShaderPixelIn>& in
 
 }  // namespace
 
-TEST_CASE("random pixels in three frames under bursty stalls equal the model", "[shade]") {
-    const ShaderParams p = params_paper7();
+TEMPLATE_TEST_CASE("random pixels in three frames under bursty stalls equal the model", "[shade]", Paper7, Ikedo) {
+    using Dut = sim::ShaderDut<typename TestType::Model>;
+    const ShaderParams p = params_of<TestType>();
     const ShaderModel model = committed_model(p);
     const std::uint64_t seed = tb::test_seed(28);
     std::mt19937_64 rng(seed);
     Dut dut(p, "", "", "");
     dut.reset();
+    dut.wait_idle();
     constexpr std::size_t kFrame = 700;
     std::vector<ShaderPixelIn> stream;
     std::vector<ShaderConfig> config_of_pixel;
@@ -126,14 +142,15 @@ TEST_CASE("random pixels in three frames under bursty stalls equal the model", "
     for (const auto& op : r.ops) CHECK(op.resp == 0);
 }
 
-TEST_CASE("a register write waits for the next start of frame, never changes a started one",
-          "[shade]") {
-    const ShaderParams p = params_paper7();
+TEMPLATE_TEST_CASE("a register write waits for the next start of frame, never changes a started one", "[shade]", Paper7, Ikedo) {
+    using Dut = sim::ShaderDut<typename TestType::Model>;
+    const ShaderParams p = params_of<TestType>();
     const ShaderModel model = committed_model(p);
     const std::uint64_t seed = tb::test_seed(7);
     std::mt19937_64 rng(seed);
     Dut dut(p, "", "", "");
     dut.reset();
+    dut.wait_idle();
     const ShaderConfig reset_config{};  // the reset values
     const ShaderConfig c1 = random_config(p, rng);
     auto frame_a = random_frame(p, 300, rng);
@@ -163,12 +180,13 @@ TEST_CASE("a register write waits for the next start of frame, never changes a s
     }
 }
 
-TEST_CASE("a start of frame costs no clock without pending writes and drains the pipeline with them",
-          "[shade]") {
-    const ShaderParams p = params_paper7();
+TEMPLATE_TEST_CASE("a start of frame costs no clock without pending writes and drains the pipeline with them", "[shade]", Paper7, Ikedo) {
+    using Dut = sim::ShaderDut<typename TestType::Model>;
+    const ShaderParams p = params_of<TestType>();
     std::mt19937_64 rng(3);
     Dut dut(p, "", "", "");
     dut.reset();
+    dut.wait_idle();
     auto a = random_frame(p, 100, rng);
     auto b = random_frame(p, 100, rng);
     std::vector<ShaderPixelIn> two = a;
@@ -183,15 +201,17 @@ TEST_CASE("a start of frame costs no clock without pending writes and drains the
     const auto drained = dut.run(two, ops, {});
     REQUIRE(drained.protocol_errors == 0);
     INFO("input wait clocks " << drained.input_wait_clocks);
-    CHECK(drained.input_wait_clocks >= 12);
-    CHECK(drained.input_wait_clocks <= 16);
+    CHECK(drained.input_wait_clocks >= 12 + TestType::kReload);
+    CHECK(drained.input_wait_clocks <= 16 + TestType::kReload);
     CHECK((dut.read(shader_reg::kStatus).data & 1U) == 0U);  // latched
 }
 
-TEST_CASE("register values out of range, byte strobes and refused accesses are defined", "[shade]") {
-    const ShaderParams p = params_paper7();
+TEMPLATE_TEST_CASE("register values out of range, byte strobes and refused accesses are defined", "[shade]", Paper7, Ikedo) {
+    using Dut = sim::ShaderDut<typename TestType::Model>;
+    const ShaderParams p = params_of<TestType>();
     Dut dut(p, "", "", "");
     dut.reset();
+    dut.wait_idle();
     using namespace shader_reg;
     CHECK(dut.read(kInfo).data == info_word(p));
     CHECK(dut.read(kInfo).resp == 0);
@@ -221,13 +241,14 @@ TEST_CASE("register values out of range, byte strobes and refused accesses are d
     CHECK(dut.read(0x1FFC).resp == 3);
 }
 
-TEST_CASE("table writes reach the pixels; a refused write to the active bank changes nothing",
-          "[shade]") {
-    const ShaderParams p = params_paper7();
+TEMPLATE_TEST_CASE("table writes reach the pixels; a refused write to the active bank changes nothing", "[shade]", Paper7, Ikedo) {
+    using Dut = sim::ShaderDut<typename TestType::Model>;
+    const ShaderParams p = params_of<TestType>();
     ShaderModel model = committed_model(p);
     std::mt19937_64 rng(11);
     Dut dut(p, "", "", "");
     dut.reset();
+    dut.wait_idle();
     // Bank 1: a ramp; bank 0 (active): every write refused.
     std::vector<sim::AxilOp> ops;
     for (std::uint32_t i = 0; i < (1U << p.spec_a); ++i) {
@@ -252,11 +273,13 @@ TEST_CASE("table writes reach the pixels; a refused write to the active bank cha
     }
 }
 
-TEST_CASE("STATUS counts starts of frame and shows the pending bit and the active bank", "[shade]") {
-    const ShaderParams p = params_paper7();
+TEMPLATE_TEST_CASE("STATUS counts starts of frame and shows the pending bit and the active bank", "[shade]", Paper7, Ikedo) {
+    using Dut = sim::ShaderDut<typename TestType::Model>;
+    const ShaderParams p = params_of<TestType>();
     std::mt19937_64 rng(5);
     Dut dut(p, "", "", "");
     dut.reset();
+    dut.wait_idle();
     CHECK(dut.read(shader_reg::kStatus).data == 0U);
     REQUIRE(dut.write(shader_reg::kSpecBank, 1).resp == 0);
     CHECK(dut.read(shader_reg::kStatus).data == 1U);  // pending, bank 0 active
@@ -264,12 +287,14 @@ TEST_CASE("STATUS counts starts of frame and shows the pending bit and the activ
     CHECK(dut.read(shader_reg::kStatus).data == ((3U << 16) | 4U));  // 3 frames, bank 1, none pending
 }
 
-TEST_CASE("nothing is offered or taken in reset, and a reset mid-stream starts clean", "[shade]") {
-    const ShaderParams p = params_paper7();
+TEMPLATE_TEST_CASE("nothing is offered or taken in reset, and a reset mid-stream starts clean", "[shade]", Paper7, Ikedo) {
+    using Dut = sim::ShaderDut<typename TestType::Model>;
+    const ShaderParams p = params_of<TestType>();
     const ShaderModel model = committed_model(p);
     std::mt19937_64 rng(9);
     Dut dut(p, "", "", "");
     dut.reset();
+    dut.wait_idle();
     const ShaderConfig c1 = random_config(p, rng);
     std::vector<sim::AxilOp> regs;
     append_writes(regs, p, c1, 0);
@@ -281,6 +306,7 @@ TEST_CASE("nothing is offered or taken in reset, and a reset mid-stream starts c
     const auto cut = dut.run(random_frame(p, 100, rng), {}, stall);
     CHECK(cut.timed_out);
     dut.reset(5);  // checks tready, tvalid, awready and arready low in reset
+    dut.wait_idle();
     // After the reset: the reset values, no pixel of before.
     const auto frame = random_frame(p, 200, rng);
     const auto r = dut.run(frame, {}, {});
@@ -288,14 +314,16 @@ TEST_CASE("nothing is offered or taken in reset, and a reset mid-stream starts c
     CHECK(dut.read(shader_reg::kLight).data == 0U);
 }
 
-TEST_CASE("the bump table and the background reach the pixels", "[shade]") {
-    const ShaderParams p = params_paper7();
+TEMPLATE_TEST_CASE("the bump table and the background reach the pixels", "[shade]", Paper7, Ikedo) {
+    using Dut = sim::ShaderDut<typename TestType::Model>;
+    const ShaderParams p = params_of<TestType>();
     const ShaderModel model = committed_model(p);
     const ShaderModel flat(p, std::vector<BumpEntry>(std::size_t{1} << (2 * p.bump_log2)),
                            blinn_spec_bank(p.spec_a, 32.0), blinn_spec_bank(p.spec_a, 8.0));
     std::mt19937_64 rng(13);
     Dut dut(p, "", "", "");
     dut.reset();
+    dut.wait_idle();
     ShaderConfig c;
     c.alpha_l = 300, c.beta_l = 3900, c.alpha_h = 150, c.beta_h = 4000;
     c.bg_r = 1, c.bg_g = 2, c.bg_b = 3;

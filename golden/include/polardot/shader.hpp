@@ -23,9 +23,9 @@ ShaderUnit shader_unit_from_name(const std::string& name);
 struct ShaderParams {
     Widths widths{12, 12};
     ShaderUnit unit = ShaderUnit::paper7;
-    int bump_log2 = 5;  // B: the bump tile is 2^B x 2^B texels, [1, 8]
-    int pert_w = 8;     // P: bits of a perturbation angle, [2, angle_w]
-    int spec_a = 10;    // S: 2^S specular entries a bank, [4, min(10, cos_w)]
+    int bump_log2 = 5;      // B: the bump tile is 2^B x 2^B texels, [1, 8]
+    int pert_w = 8;         // P: bits of a perturbation angle, [2, angle_w]
+    int spec_a = 10;        // S: 2^S specular entries a bank, [4, min(10, cos_w)]
     bool pixel_lh = false;  // L and H per pixel in the stream (not with ikedo)
     // Throws std::invalid_argument naming the parameter and its range.
     void validate() const;
@@ -33,8 +33,8 @@ struct ShaderParams {
 
 // The active register set (docs/formats.md, "The registers"), field by field.
 struct ShaderConfig {
-    std::uint32_t alpha_l = 0, beta_l = 0;  // LIGHT, angle codes
-    std::uint32_t alpha_h = 0, beta_h = 0;  // HALF, angle codes
+    std::uint32_t alpha_l = 0, beta_l = 0;                     // LIGHT, angle codes
+    std::uint32_t alpha_h = 0, beta_h = 0;                     // HALF, angle codes
     std::uint8_t base_r = 0xC0, base_g = 0xC0, base_b = 0xC0;  // COLOUR
     std::uint8_t ka = 26, kd = 102, ks = 128;                  // WEIGHTS, x 2^-7
     std::uint8_t bg_r = 0, bg_g = 0, bg_b = 0;                 // BACKGROUND
@@ -43,9 +43,8 @@ struct ShaderConfig {
 
 // Register addresses and their packing (the host side of AXI4-Lite).
 namespace shader_reg {
-constexpr std::uint32_t kInfo = 0x00, kLight = 0x04, kHalf = 0x08, kColour = 0x0C,
-                        kWeights = 0x10, kBackground = 0x14, kSpecBank = 0x18, kStatus = 0x1C,
-                        kSpecBase = 0x2000;
+constexpr std::uint32_t kInfo = 0x00, kLight = 0x04, kHalf = 0x08, kColour = 0x0C, kWeights = 0x10,
+                        kBackground = 0x14, kSpecBank = 0x18, kStatus = 0x1C, kSpecBase = 0x2000;
 struct Write {
     std::uint32_t address, data;
 };
