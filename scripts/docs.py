@@ -34,6 +34,8 @@ The blocks and what each is made from (all from the current tree and build):
   mutation-table docs/mutation.json (make mutate)
   render-summary polardot-render's summary of make render's picture (rendered
   render-caption again into a temporary directory), and the README's caption
+  shade-summary  polardot-shade's summary of make shade's frame for each unit
+                 (rendered again into a temporary directory)
 
 `check` compares what is deterministic: cell counts, accuracies, clocks per
 result, vector counts.  Times and rates (marked volatile per block) are
@@ -65,6 +67,7 @@ EXPECTED = {
     "cost-summary": ["README.md"],
     "bench-summary": ["README.md"],
     "render-summary": ["docs/render.md"],
+    "shade-summary": ["docs/shader.md"],
     "verify-summary": ["README.md"],
     "render-caption": ["README.md"],
     "mutation-table": ["docs/verification.md"],
@@ -79,6 +82,7 @@ VOLATILE = {
     "cost-summary": [],
     "bench-summary": [],
     "render-summary": [r"(render time\s+).*"],
+    "shade-summary": [r"(pixels per second\s+).*"],
     "verify-summary": [],
     "render-caption": [],
     "mutation-table": [],
@@ -332,6 +336,23 @@ def gen_render_summary(ctx):
     return "```\n" + render_summary(ctx) + "```\n"
 
 
+# make shade's frame (Makefile: --size 256), for each unit.
+SHADE_ARGS = ["--scene", "torus", "--size", "256"]
+SHADE_UNITS = ["paper7", "ikedo", "cartesian"]
+
+
+def gen_shade_summary(ctx):
+    out = []
+    for unit in SHADE_UNITS:
+        with tempfile.TemporaryDirectory(prefix="polardot-docs-") as tmp:
+            r = run([exe(ctx.build, "polardot-shade"), "--unit", unit] + SHADE_ARGS
+                    + ["-o", os.path.join(tmp, "shade.png")])
+        lines = [ln for ln in r.stderr.splitlines() if ln.strip()]
+        start = next(i for i, ln in enumerate(lines) if ln.startswith("polardot-shade: "))
+        out += lines[start:]
+    return "```\n" + "\n".join(out) + "\n```\n"
+
+
 def gen_render_caption(ctx):
     text = render_summary(ctx)
     def field(pat):
@@ -403,6 +424,7 @@ GENERATORS = {
     "accuracy-table": gen_accuracy_table,
     "cost-summary": gen_cost_summary,
     "render-summary": gen_render_summary,
+    "shade-summary": gen_shade_summary,
     "verify-summary": gen_verify_summary,
     "render-caption": gen_render_caption,
     "bench-summary": gen_bench_summary,

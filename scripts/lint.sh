@@ -105,6 +105,36 @@ for board in 0 1; do
        "$root/sim/board/polardot_board_pins.v" --top-module polardot_board_pins -GBOARD=$board \
        -GPROM_FILE="\"$(blocks prom 12:12)\""
 done
+# The shader (docs/shader.md): each unit at the width sets, with its light
+# per frame and (UNIT 0, 2) per pixel, at the parameters' edges; its units
+# and the RAM alone.
+mapfile -t shader_files < <(blocks fileset shader)
+tables=(-GBUMP_FILE="\"$rtl/prom/polardot_shader_bump_b5_p8.hex\""
+        -GSPEC_FILE="\"$rtl/prom/polardot_shader_spec_s10.hex\"")
+for set in $(blocks width-sets); do
+  a="${set%%:*}"; c="${set##*:}"
+  for unit in 0 1 2; do
+    for lh in 0 1; do
+      [ "$unit" = 1 ] && [ "$lh" = 1 ] && continue
+      lint "polardot_shader UNIT=$unit PIXEL_LH=$lh ANGLE_W=$a COS_W=$c" "${shader_files[@]}" \
+           --top-module polardot_shader -GUNIT=$unit -GPIXEL_LH=$lh -GANGLE_W="$a" -GCOS_W="$c" \
+           -GPERT_W=8 -GSPEC_A=8 -GPROM_FILE="\"$(blocks prom "$set")\"" "${tables[@]}"
+    done
+  done
+done
+for unit in 0 1 2; do
+  lint "polardot_shader UNIT=$unit ANGLE_W=16 COS_W=16 BUMP_LOG2=8 PERT_W=16 SPEC_A=10" \
+       "${shader_files[@]}" --top-module polardot_shader -GUNIT=$unit -GANGLE_W=16 -GCOS_W=16 \
+       -GBUMP_LOG2=8 -GPERT_W=16 -GSPEC_A=10 -GPROM_FILE="\"/polardot/a16_c16.hex\"" "${tables[@]}"
+  lint "polardot_shader UNIT=$unit ANGLE_W=4 COS_W=8 BUMP_LOG2=1 PERT_W=2 SPEC_A=4" \
+       "${shader_files[@]}" --top-module polardot_shader -GUNIT=$unit -GANGLE_W=4 -GCOS_W=8 \
+       -GBUMP_LOG2=1 -GPERT_W=2 -GSPEC_A=4 -GPROM_FILE="\"/polardot/a4_c8.hex\"" "${tables[@]}"
+done
+for width in 1 8 64; do
+  lint "polardot_ram WIDTH=$width" "$rtl/polardot_check_range.v" "$rtl/polardot_ram.v" \
+       --top-module polardot_ram -GWIDTH=$width -GADDR_W=4
+done
+lint "polardot_check_file" "$rtl/polardot_check_file.v" --top-module polardot_check_file -GFILE="\"/x\""
 lint "polardot_rom" "$rtl/polardot_check.v" "$rtl/polardot_rom.v" --top-module polardot_rom \
      -GMEM_FILE="\"$(blocks prom 12:12)\""
 lint "polardot_check" "$rtl/polardot_check.v" --top-module polardot_check

@@ -59,6 +59,7 @@ struct ShaderRunReport {
     std::vector<AxilResult> ops;
     std::uint64_t clocks = 0;
     std::uint64_t input_wait_clocks = 0;  // a pixel offered and not taken
+    std::vector<std::uint64_t> taken_at;  // the clock each pixel was taken in
     std::uint64_t protocol_errors = 0;
     std::string first_protocol_error;
     bool timed_out = false;
@@ -158,6 +159,7 @@ public:
             harness_.tick_settled();
             // After the edge.
             if (in_take) {
+                report_.taken_at.push_back(beat.clock);
                 ++next_pixel;
                 offering = false;
             }

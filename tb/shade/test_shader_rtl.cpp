@@ -195,6 +195,9 @@ TEMPLATE_TEST_CASE("a start of frame costs no clock without pending writes and d
     const auto quiet = dut.run(two, {}, {});
     REQUIRE(quiet.protocol_errors == 0);
     CHECK(quiet.input_wait_clocks == 0);
+    // The latency (docs/shader.md): a pixel taken in clock t leaves in t + 14.
+    REQUIRE(quiet.taken_at.size() == two.size());
+    for (std::size_t i = 0; i < two.size(); ++i) CHECK(quiet.out[i].clock - quiet.taken_at[i] == 14U);
     // A write pending at frame B's start: B's first pixel waits until frame
     // A's pixels have left the pipeline (its latency), then one latch clock.
     std::vector<sim::AxilOp> ops{{true, shader_reg::kWeights, 0x00405060, 0xF, 10}};
