@@ -16,9 +16,9 @@ from setuptools import setup
 
 ROOT = pathlib.Path(__file__).resolve().parent
 # golden/CMakeLists.txt builds these and more; the binding needs only these
-# (formulas.cpp uses reference.cpp).
+# (formulas.cpp and shader.cpp use reference.cpp).
 GOLDEN_SOURCES = ["widths", "cos_table", "golden", "fig2_cycle_model", "formulas", "reference",
-                  "study_cycle_model"]
+                  "study_cycle_model", "shader"]
 
 
 def project_version():

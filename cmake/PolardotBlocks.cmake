@@ -196,6 +196,9 @@ function(polardot_manifest_header path)
   _polardot_json_list(board filesets board)
   list(TRANSFORM board PREPEND ${PROJECT_SOURCE_DIR}/rtl/)
   list(JOIN board " " board)
+  _polardot_json_list(shader filesets shader)
+  list(TRANSFORM shader PREPEND ${PROJECT_SOURCE_DIR}/rtl/)
+  list(JOIN shader " " shader)
   _polardot_json_list(sets width_sets)
   list(TRANSFORM sets PREPEND "\"")
   list(TRANSFORM sets APPEND "\"")
@@ -224,6 +227,9 @@ inline constexpr const char* kAllFiles = "@all@";
 // The board's RTL files (the manifest's fileset "board": the UART, the
 // frames, polardot_board), which no block lists.
 inline constexpr const char* kBoardFiles = "@board@";
+
+// The shader's RTL files (the manifest's fileset "shader"), in reading order.
+inline constexpr const char* kShaderFiles = "@shader@";
 
 // The ANGLE_W:COS_W sets with a committed PROM1 table.
 inline constexpr const char* kWidthSets[] = {@sets@};

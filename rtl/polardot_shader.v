@@ -123,7 +123,9 @@ module polardot_shader #(
 
   localparam integer A = ANGLE_W;
   localparam integer C = COS_W;
-  localparam integer B = BUMP_LOG2;
+  // BUMP_LOG2 clamped at 1 so that a rejected 0 still elaborates far enough
+  // for u_check_bump's message (as polardot_cos clamps its address width).
+  localparam integer B = (BUMP_LOG2 < 1) ? 1 : BUMP_LOG2;
   localparam integer P = PERT_W;
   localparam integer S = SPEC_A;
   // The unit's latency: every unit takes DL = 7 enabled clocks from its
@@ -292,8 +294,16 @@ module polardot_shader #(
   );
 
   // ------------------------------------------ P2: the perturbed normal
-  wire [A-1:0] d_alpha = {{(A - P) {bump[P-1]}}, bump[P-1:0]};  // A bits, sign-extended, mod 2^A
-  wire [A-1:0] d_beta = {{(A - P) {bump[2*P-1]}}, bump[P+:P]};  // A bits, sign-extended, mod 2^A
+  wire [A-1:0] d_alpha, d_beta;  // A bits, sign-extended, mod 2^A
+  generate
+    if (A > P) begin : g_extend
+      assign d_alpha = {{(A - P) {bump[P-1]}}, bump[P-1:0]};
+      assign d_beta  = {{(A - P) {bump[2*P-1]}}, bump[P+:P]};
+    end else begin : g_same  // PERT_W = ANGLE_W (a larger PERT_W stops at u_check_pert)
+      assign d_alpha = bump[A-1:0];
+      assign d_beta  = bump[P+:A];
+    end
+  endgenerate
   reg  [A-1:0] alpha_p_q, beta_p_q;
   always @(posedge clk_i) begin
     if (adv) begin

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -18,6 +19,7 @@
 #include "polardot/fig2_cycle_model.hpp"
 #include "polardot/formulas.hpp"
 #include "polardot/golden.hpp"
+#include "polardot/shader.hpp"
 #include "polardot/study_cycle_model.hpp"
 #include "polardot/widths.hpp"
 
@@ -283,6 +285,232 @@ void bind_cycle_models(py::module_& m) {
         .def("clocks_per_result", &Study::clocks_per_result, "Sustained, without stalls.");
 }
 
+// ---------------------------------------------------------------- the shader
+
+using Bytes = py::array_t<std::uint8_t, py::array::c_style>;
+using Signed = py::array_t<std::int32_t, py::array::c_style>;
+
+// The fields of ShaderConfig by name, in the order of the register table.
+constexpr std::array<const char*, 14> kConfigNames{
+    "alpha_l", "beta_l", "alpha_h", "beta_h", "base_r", "base_g", "base_b",
+    "ka",      "kd",     "ks",      "bg_r",   "bg_g",   "bg_b",   "spec_bank"};
+
+constexpr std::array<std::uint32_t pd::ShaderConfig::*, 4> kConfigAngles{
+    &pd::ShaderConfig::alpha_l, &pd::ShaderConfig::beta_l, &pd::ShaderConfig::alpha_h,
+    &pd::ShaderConfig::beta_h};
+constexpr std::array<std::uint8_t pd::ShaderConfig::*, 9> kConfigBytes{
+    &pd::ShaderConfig::base_r, &pd::ShaderConfig::base_g, &pd::ShaderConfig::base_b,
+    &pd::ShaderConfig::ka,     &pd::ShaderConfig::kd,     &pd::ShaderConfig::ks,
+    &pd::ShaderConfig::bg_r,   &pd::ShaderConfig::bg_g,   &pd::ShaderConfig::bg_b};
+
+// The columns of a pixel array: s_axis_tdata's fields (PIXEL_LH: all nine).
+constexpr std::array<const char*, 9> kPixelNames{"alpha_n", "beta_n", "u",       "v",     "fg",
+                                                 "alpha_l", "beta_l", "alpha_h", "beta_h"};
+
+std::int64_t checked_field(const char* name, std::int64_t value, std::int64_t hi) {
+    if (value < 0 || value > hi) {
+        throw py::value_error(std::string(name) + " = " + std::to_string(value) +
+                              " is outside 0.." + std::to_string(hi));
+    }
+    return value;
+}
+
+pd::ShaderParams shader_params(int angle_w, int cos_w, const std::string& unit, int bump_log2,
+                               int pert_w, int spec_a, bool pixel_lh) {
+    pd::ShaderParams p;
+    p.widths = pd::Widths{angle_w, cos_w};
+    p.unit = pd::shader_unit_from_name(unit);
+    p.bump_log2 = bump_log2;
+    p.pert_w = pert_w;
+    p.spec_a = spec_a;
+    p.pixel_lh = pixel_lh;
+    p.validate();
+    return p;
+}
+
+std::vector<std::uint8_t> bank_of(const Bytes& bank) {
+    return std::vector<std::uint8_t>(bank.data(), bank.data() + bank.size());
+}
+
+// ShaderModel with its tables, on arrays of pixels.
+class Shader {
+public:
+    Shader(int angle_w, int cos_w, const std::string& unit, int bump_log2, int pert_w, int spec_a,
+           bool pixel_lh, const Signed& bump, const Bytes& spec0, const Bytes& spec1)
+        : model_(shader_params(angle_w, cos_w, unit, bump_log2, pert_w, spec_a, pixel_lh),
+                 bump_of(bump), bank_of(spec0), bank_of(spec1)) {}
+
+    // Every step of every pixel: a dict of arrays named as ShaderSteps' fields.
+    py::dict steps(const std::map<std::string, std::int64_t>& config_fields,
+                   const Codes& pixels) const {
+        const pd::ShaderConfig config = config_of(config_fields);
+        const pd::ShaderParams& p = model_.params();
+        const py::ssize_t columns = p.pixel_lh ? 9 : 5;
+        if (pixels.ndim() != 2 || pixels.shape(1) != columns) {
+            throw py::value_error("pixels must be an (N, " + std::to_string(columns) +
+                                  ") int64 array");
+        }
+        const py::ssize_t n = pixels.shape(0);
+        const std::int64_t code_max = std::int64_t{p.widths.angle_codes()} - 1;
+        std::vector<pd::ShaderPixelIn> in(static_cast<std::size_t>(n));
+        const std::int64_t* d = pixels.data();
+        for (py::ssize_t i = 0; i < n; ++i) {
+            const std::int64_t* row = d + i * columns;
+            const std::int64_t hi[9] = {code_max, code_max, 255,      255,     1,
+                                        code_max, code_max, code_max, code_max};
+            for (py::ssize_t k = 0; k < columns; ++k) {
+                if (row[k] < 0 || row[k] > hi[k]) {
+                    throw py::value_error(std::string(kPixelNames[k]) + "[" + std::to_string(i) +
+                                          "] = " + std::to_string(row[k]) + " is outside 0.." +
+                                          std::to_string(hi[k]));
+                }
+            }
+            pd::ShaderPixelIn& px = in[static_cast<std::size_t>(i)];
+            px.alpha_n = static_cast<std::uint32_t>(row[0]);
+            px.beta_n = static_cast<std::uint32_t>(row[1]);
+            px.u = static_cast<std::uint32_t>(row[2]);
+            px.v = static_cast<std::uint32_t>(row[3]);
+            px.fg = row[4] != 0;
+            if (p.pixel_lh) {
+                px.alpha_l = static_cast<std::uint32_t>(row[5]);
+                px.beta_l = static_cast<std::uint32_t>(row[6]);
+                px.alpha_h = static_cast<std::uint32_t>(row[7]);
+                px.beta_h = static_cast<std::uint32_t>(row[8]);
+            }
+        }
+        static const char* const names[] = {"alpha_p",    "beta_p", "nl",  "nh", "d", "h",
+                                            "spec_index", "s",      "lum", "r",  "g", "b"};
+        constexpr std::size_t kSteps = std::size(names);
+        std::vector<Codes> out;
+        out.reserve(kSteps);
+        std::array<std::int64_t*, kSteps> o{};
+        for (std::size_t k = 0; k < kSteps; ++k) o[k] = out.emplace_back(n).mutable_data();
+        {
+            py::gil_scoped_release unlocked;
+            for (py::ssize_t i = 0; i < n; ++i) {
+                const pd::ShaderSteps st = model_.steps(config, in[static_cast<std::size_t>(i)]);
+                const std::int64_t v[] = {
+                    st.alpha_p,    st.beta_p, st.nl,
+                    st.nh,         st.d,      st.h,
+                    st.spec_index, st.s,      static_cast<std::int64_t>(st.lum),
+                    st.out.r,      st.out.g,  st.out.b};
+                for (std::size_t k = 0; k < std::size(names); ++k) o[k][i] = v[k];
+            }
+        }
+        py::dict result;
+        for (std::size_t k = 0; k < std::size(names); ++k) result[names[k]] = out[k];
+        return result;
+    }
+
+    Codes dot(const Codes& ap, const Codes& bp, const Codes& ax, const Codes& bx) const {
+        const py::ssize_t n = ap.size();
+        if (bp.size() != n || ax.size() != n || bx.size() != n) {
+            throw py::value_error("the four code arrays differ in size");
+        }
+        const pd::Widths& w = model_.params().widths;
+        static const char* const names[] = {"alpha_p", "beta_p", "alpha_x", "beta_x"};
+        const std::array<const std::int64_t*, 4> in{ap.data(), bp.data(), ax.data(), bx.data()};
+        for (std::size_t k = 0; k < 4; ++k) {
+            for (py::ssize_t i = 0; i < n; ++i) checked_code(w, names[k], i, in[k][i]);
+        }
+        Codes out(n);
+        std::int64_t* o = out.mutable_data();
+        {
+            py::gil_scoped_release unlocked;
+            for (py::ssize_t i = 0; i < n; ++i) {
+                o[i] = model_.dot(
+                    static_cast<std::uint32_t>(in[0][i]), static_cast<std::uint32_t>(in[1][i]),
+                    static_cast<std::uint32_t>(in[2][i]), static_cast<std::uint32_t>(in[3][i]));
+            }
+        }
+        return out;
+    }
+
+private:
+    static std::vector<pd::BumpEntry> bump_of(const Signed& bump) {
+        if (bump.ndim() != 2 || bump.shape(1) != 2) {
+            throw py::value_error("bump must be an (N, 2) int32 array of (d_alpha, d_beta)");
+        }
+        std::vector<pd::BumpEntry> t(static_cast<std::size_t>(bump.shape(0)));
+        for (std::size_t i = 0; i < t.size(); ++i) {
+            t[i].d_alpha = bump.data()[2 * i];
+            t[i].d_beta = bump.data()[2 * i + 1];
+        }
+        return t;
+    }
+
+    pd::ShaderConfig config_of(const std::map<std::string, std::int64_t>& fields) const {
+        const std::int64_t code_max = std::int64_t{model_.params().widths.angle_codes()} - 1;
+        pd::ShaderConfig c;
+        for (const auto& field : fields) {
+            const std::string& name = field.first;
+            const std::int64_t value = field.second;
+            const auto at = std::find_if(kConfigNames.begin(), kConfigNames.end(),
+                                         [&](const char* n) { return name == n; });
+            if (at == kConfigNames.end()) {
+                throw py::value_error("unknown config field '" + name + "'");
+            }
+            const std::size_t k = static_cast<std::size_t>(at - kConfigNames.begin());
+            const std::int64_t hi = k < 4 ? code_max : k == 13 ? 1 : 255;
+            const auto v = checked_field(name.c_str(), value, hi);
+            if (k < 4) {
+                c.*kConfigAngles[k] = static_cast<std::uint32_t>(v);
+            } else if (k < 13) {
+                c.*kConfigBytes[k - 4] = static_cast<std::uint8_t>(v);
+            } else {
+                c.spec_bank = static_cast<int>(v);
+            }
+        }
+        return c;
+    }
+
+    pd::ShaderModel model_;
+};
+
+Bytes blinn_bank(int spec_a, double exponent) {
+    const std::vector<std::uint8_t> bank = pd::blinn_spec_bank(spec_a, exponent);
+    Bytes out(static_cast<py::ssize_t>(bank.size()));
+    std::copy(bank.begin(), bank.end(), out.mutable_data());
+    return out;
+}
+
+Signed dimple_table(int angle_w, int cos_w, int bump_log2, int pert_w, double strength) {
+    const pd::ShaderParams p =
+        shader_params(angle_w, cos_w, "paper7", bump_log2, pert_w, std::min(10, cos_w), false);
+    const std::vector<pd::BumpEntry> t = pd::dimple_bump_table(p, strength);
+    Signed out({static_cast<py::ssize_t>(t.size()), py::ssize_t{2}});
+    std::int32_t* o = out.mutable_data();
+    for (std::size_t i = 0; i < t.size(); ++i) {
+        o[2 * i] = t[i].d_alpha;
+        o[2 * i + 1] = t[i].d_beta;
+    }
+    return out;
+}
+
+void bind_shader(py::module_& m) {
+    py::class_<Shader>(m, "Shader",
+                       "ShaderModel with its tables (internal; use polardot.shade and "
+                       "polardot.shader_dot).")
+        .def(py::init<int, int, const std::string&, int, int, int, bool, const Signed&,
+                      const Bytes&, const Bytes&>(),
+             py::arg("angle_w"), py::arg("cos_w"), py::arg("unit"), py::arg("bump_log2"),
+             py::arg("pert_w"), py::arg("spec_a"), py::arg("pixel_lh"), py::arg("bump"),
+             py::arg("spec0"), py::arg("spec1"))
+        .def("steps", &Shader::steps, py::arg("config"), py::arg("pixels"),
+             "Every step of every pixel (an (N, 5) or, PIXEL_LH, (N, 9) int64 array), a dict "
+             "of int64 arrays.")
+        .def("dot", &Shader::dot, py::arg("alpha_p"), py::arg("beta_p"), py::arg("alpha_x"),
+             py::arg("beta_x"), "The unit's dot product (four flat int64 arrays of one size).");
+    m.def("blinn_spec_bank", &blinn_bank, py::arg("spec_a"), py::arg("exponent"),
+          "blinn_spec_bank(): one bank of 2^spec_a uint8 words (internal).");
+    m.def("dimple_bump_table", &dimple_table, py::arg("angle_w"), py::arg("cos_w"),
+          py::arg("bump_log2"), py::arg("pert_w"), py::arg("strength"),
+          "dimple_bump_table(): (2^(2B), 2) int32 (d_alpha, d_beta) (internal).");
+    py::tuple units(3);
+    for (int u = 0; u < 3; ++u) units[u] = pd::shader_unit_name(static_cast<pd::ShaderUnit>(u));
+    m.attr("SHADER_UNITS") = units;
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_core, m) {
@@ -297,4 +525,5 @@ PYBIND11_MODULE(_core, m) {
     m.attr("FORMULAS") = formula_names();
     bind_evaluator(m);
     bind_cycle_models(m);
+    bind_shader(m);
 }

@@ -27,6 +27,7 @@ namespace {
 
 const std::string kRtl = POLARDOT_RTL_DIR;
 const std::string kProm = kRtl + "/prom/polardot_cos_a12_c12.hex";
+const std::string kPromDir = kRtl + "/prom";
 
 using tb::TempDir;
 
@@ -45,7 +46,12 @@ Result run(const std::string& cmd, const TempDir& dir) {
 // The RTL files: every file of every block in rtl/blocks.json, in the
 // manifest's order, which every tool accepts (each top elaborates only what
 // it instantiates).
-std::string rtl_files(const std::string& /*top*/) {
+bool shader_top(const std::string& top) {
+    return top.rfind("polardot_shader", 0) == 0 || top == "polardot_ram" ||
+           top == "polardot_check_file";
+}
+std::string rtl_files(const std::string& top) {
+    if (shader_top(top)) return std::string(" ") + manifest::kShaderFiles;
     return std::string(" ") + manifest::kAllFiles + " " + manifest::kBoardFiles;
 }
 
@@ -53,7 +59,9 @@ std::string rtl_files(const std::string& /*top*/) {
 std::string table_param(const std::string& top) {
     if (top == "polardot_rom") return "MEM_FILE";
     for (const char* t : {"polardot_fig2", "polardot_pipe", "polardot_polar", "polardot_paper_fast",
-                          "polardot_cos", "polardot_shell", "polardot_axis", "polardot_board"}) {
+                          "polardot_cos", "polardot_shell", "polardot_axis", "polardot_board",
+                          "polardot_shader_dot7", "polardot_shader_dot_ikedo",
+                          "polardot_shader_dot_cart"}) {
         if (top == t) return "PROM_FILE";
     }
     return "";
@@ -68,10 +76,20 @@ struct Elab {
     Params params;
     bool empty_table = false;
 
+    std::string empty_file{};  // the shader: which of its three tables is left empty
+
     Params all() const {
         Params p = params;
         const std::string t = table_param(top);
         if (!t.empty() && !empty_table) p.emplace_back(t, "\"" + kProm + "\"");
+        if (top == "polardot_shader") {
+            const std::pair<const char*, std::string> tables[] = {
+                {"PROM_FILE", kProm},
+                {"BUMP_FILE", kPromDir + "/polardot_shader_bump_b5_p8.hex"},
+                {"SPEC_FILE", kPromDir + "/polardot_shader_spec_s10.hex"}};
+            for (const auto& [name, path] : tables)
+                if (empty_file != name) p.emplace_back(name, "\"" + path + "\"");
+        }
         return p;
     }
 };
@@ -259,6 +277,47 @@ std::vector<Rejected> rejected_values() {
         board_both(top, "CLKS_PER_BIT", 4, 65535);
     }
     board_both("polardot_por", "HOLD", 2, 1 << 24);
+    // The shader's modules: one polardot_check_range per parameter too
+    // (docs/formats.md, "The shader"), polardot_check_file for its tables.
+    // Below ANGLE_W's and COS_W's ranges with PERT_W and SPEC_A inside theirs
+    // (which follow them): Yosys stops at the first message.
+    v.push_back({"polardot_shader", "ANGLE_W", "3", "", {{"PERT_W", "2"}},
+                 "polardot_shader: ANGLE_W = 3" + axis_file + " " + range(4, 16),
+                 "polardot: ANGLE_W" + axis_file + " (rtl/polardot_check_range.v)"});
+    board("polardot_shader", "ANGLE_W", "ANGLE_W", "17", "17", 4, 16);
+    v.push_back({"polardot_shader", "COS_W", "7", "", {{"SPEC_A", "4"}},
+                 "polardot_shader: COS_W = 7" + axis_file + " " + range(8, 16),
+                 "polardot: COS_W" + axis_file + " (rtl/polardot_check_range.v)"});
+    board("polardot_shader", "COS_W", "COS_W", "17", "17", 8, 16);
+    board_both("polardot_shader", "UNIT", 0, 2);
+    board_both("polardot_shader", "BUMP_LOG2", 1, 8);
+    board_both("polardot_shader", "PERT_W", 2, 12);
+    board("polardot_shader", "SPEC_A", "SPEC_A", "3", "3", 4, 10);
+    board("polardot_shader", "SPEC_A", "SPEC_A", "11", "11", 4, 10);
+    v.push_back({"polardot_shader", "SPEC_A", "9", "", {{"COS_W", "8"}},
+                 "polardot_shader: SPEC_A = 9" + axis_file + " " + range(4, 8),
+                 "polardot: SPEC_A" + axis_file + " (rtl/polardot_check_range.v)"});
+    board("polardot_shader", "PIXEL_LH", "PIXEL_LH (UNIT 1 holds one light in its RAMs)", "2", "2", 0,
+          1);
+    v.push_back({"polardot_shader", "PIXEL_LH", "1", "", {{"UNIT", "1"}},
+                 "polardot_shader: PIXEL_LH (UNIT 1 holds one light in its RAMs) = 1" + axis_file +
+                     " " + range(0, 0),
+                 "polardot: PIXEL_LH (UNIT 1 holds one light in its RAMs)" + axis_file +
+                     " (rtl/polardot_check_range.v)"});
+    for (const char* table : {"BUMP_FILE", "SPEC_FILE"}) {
+        v.push_back({"polardot_shader", table, "", "", {},
+                     std::string("polardot_shader: ") + table + " is empty; give the absolute path",
+                     std::string("polardot: ") + table + " is empty; give the absolute path"});
+    }
+    board_both("polardot_shader_regs", "ANGLE_W", 4, 16);
+    board_both("polardot_shader_regs", "SPEC_A", 4, 10);
+    for (const char* unit : {"polardot_shader_dot7", "polardot_shader_dot_ikedo"}) {
+        board_both(unit, "ANGLE_W", 4, 16);
+        board_both(unit, "COS_W", 8, 16);
+        board_both(unit, "MUL_CHUNKS", 1, 4);
+    }
+    board_both("polardot_ram", "WIDTH", 1, 64);
+    board_both("polardot_ram", "ADDR_W", 1, 16);
     return v;
 }
 
@@ -266,6 +325,8 @@ Elab elab_of(const Rejected& r) {
     Elab e{r.top, r.with, false};
     if (r.param == table_param(r.top)) {
         e.empty_table = true;
+    } else if (r.top == "polardot_shader" && r.value.empty()) {
+        e.empty_file = r.param;
     } else {
         e.params.emplace_back(r.param, r.value);
     }
@@ -448,6 +509,29 @@ TEST_CASE("each tool accepts the supported extremes", "[elab]") {
             INFO(r.output);
             CHECK(r.status == 0);
             CHECK(r.output.find("FATAL") == std::string::npos);
+        }
+    }
+    SECTION("the shader: every unit at the edges of its ranges in Verilator, at 12/12 in Icarus and Yosys") {
+        for (const char* unit : {"0", "1", "2"}) {
+            const Params smallest{{"UNIT", unit},      {"ANGLE_W", "4"}, {"COS_W", "8"},
+                                  {"BUMP_LOG2", "1"},  {"PERT_W", "2"},  {"SPEC_A", "4"}};
+            const Params largest{{"UNIT", unit},      {"ANGLE_W", "16"}, {"COS_W", "16"},
+                                 {"BUMP_LOG2", "8"},  {"PERT_W", "16"},  {"SPEC_A", "10"}};
+            for (const Params& p : {smallest, largest}) {
+                const Elab e{"polardot_shader", p};
+                const Result r = verilator(e, dir);
+                INFO(describe(e) << "\n" << r.output);
+                CHECK(r.status == 0);
+            }
+            const Elab e{"polardot_shader", {{"UNIT", unit}}};
+            const Result ri = icarus(e, dir);
+            INFO(describe(e) << "\n" << ri.output);
+            CHECK(ri.status == 0);
+            CHECK(ri.output.find("FATAL") == std::string::npos);
+            const Result ry = yosys(e, dir);
+            INFO(ry.output);
+            CHECK(ry.status == 0);
+            CHECK(ry.output.find("ERROR") == std::string::npos);
         }
     }
     SECTION("yosys: fig2, paper_fast and (2) with one PROM at 12/12; the checker at the extremes") {

@@ -48,11 +48,13 @@ constexpr std::uint32_t kInfo = 0x00, kLight = 0x04, kHalf = 0x08, kColour = 0x0
 struct Write {
     std::uint32_t address, data;
 };
-// The register writes that make `config` the pending set (LIGHT .. SPEC_BANK).
+// The register writes that make `config` the pending set (LIGHT .. SPEC_BANK,
+// in address order; angle codes masked to A bits, SPEC_BANK to bit 0).
 std::vector<Write> writes_for(const ShaderParams& params, const ShaderConfig& config);
 // The INFO word the RTL must read back for these parameters.
 std::uint32_t info_word(const ShaderParams& params);
-// Byte address of SPEC[bank][index].
+// Byte address of SPEC[bank][index]: 0x2000 + 4 (bank 2^S + index). Throws
+// std::out_of_range for a bank other than 0, 1 or an index >= 2^S.
 std::uint32_t spec_address(const ShaderParams& params, int bank, std::uint32_t index);
 }  // namespace shader_reg
 
@@ -66,8 +68,12 @@ struct ShaderPixelIn {
     std::uint32_t alpha_l = 0, beta_l = 0, alpha_h = 0, beta_h = 0;
     bool sof = false, eol = false;  // tuser[0], tlast
 };
-std::uint64_t pack_tdata(const ShaderParams& params, const ShaderPixelIn& px);  // low 64 bits
-// With PIXEL_LH the word is 120 bits: the high 56 bits (alpha_h/beta_h part).
+// s_axis_tdata: bits [63:0] (each field's 16 or 8 bits as given, above A
+// included; with PIXEL_LH, alpha_l[7:0] at [63:56]).
+std::uint64_t pack_tdata(const ShaderParams& params, const ShaderPixelIn& px);
+// With PIXEL_LH the word is 120 bits: bits [119:64], shifted down by 64
+// (alpha_l[15:8] at [7:0], beta_l [23:8], alpha_h [39:24], beta_h [55:40]);
+// 0 without PIXEL_LH.
 std::uint64_t pack_tdata_high(const ShaderParams& params, const ShaderPixelIn& px);
 
 struct Rgb {
@@ -92,7 +98,8 @@ struct ShaderSteps {
 };
 
 // Table generators (the tools and the tests use these; the RTL loads their
-// files). Blinn's exponent into one bank of 2^S words.
+// files). Blinn's exponent into one bank of 2^S words; throws
+// std::invalid_argument for S outside [4, 10] or an exponent < 0 or not finite.
 std::vector<std::uint8_t> blinn_spec_bank(int spec_a, double exponent);
 // Kim's angular perturbation from a height map h(u, v) sampled on the tile:
 // d_alpha = round(strength * dh/dv), d_beta = round(strength * dh/du), in
@@ -104,6 +111,8 @@ struct BumpEntry {
 // with k = 2 and (u, v) = ((iu + 1/2) / 2^B, (iv + 1/2) / 2^B) at texel
 // centres, the slopes analytic, at `strength` angle codes per unit of slope.
 std::vector<BumpEntry> dimple_bump_table(const ShaderParams& params, double strength);
+// {d_beta, d_alpha}, P bits each; throws std::invalid_argument for an entry
+// outside P bits signed (the model's constructor refuses such a table too).
 std::uint32_t pack_bump(const ShaderParams& params, const BumpEntry& e);
 BumpEntry unpack_bump(const ShaderParams& params, std::uint32_t word);
 

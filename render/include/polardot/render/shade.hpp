@@ -25,7 +25,7 @@ struct ShadeOptions {
     double light_orbit = 360.0;  // degrees the light's azimuth turns over all frames
     double exponent = 32.0;      // Blinn's n, loaded into specular bank 1
     double bump_strength = 16.0; // angle codes per unit slope (the committed table's)
-    int tiles_u = 16, tiles_v = 8;  // bump tiles around the surface
+    int tiles_u = 8, tiles_v = 4;  // bump tiles around the surface
     // Colour, weights and background (L and H are set per frame): a copper
     // glaze on a dark ground, as polardot-render's torus.
     ShaderConfig material = [] {
