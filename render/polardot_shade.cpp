@@ -84,6 +84,7 @@ int main(int argc, char** argv) {
     std::string scene_name = "torus", unit_name = "paper7";
     std::string output = "shade.png", reference, summary_json;
     bool window = false;
+    double hold = 0.0;
     app.add_option("--scene", scene_name, "sphere, plane or torus")
         ->capture_default_str()
         ->check(CLI::IsMember({"sphere", "plane", "torus"}));
@@ -124,6 +125,9 @@ int main(int argc, char** argv) {
     app.add_option("--trace-to", o.trace_to, "clocks traced")->capture_default_str();
     app.add_option("--summary-json", summary_json, "the summary as JSON (docs/formats.md)");
     app.add_flag("--window", window, "show the frames live in an SDL2 window");
+    app.add_option("--window-hold", hold, "keep the last frame on screen this many seconds")
+        ->capture_default_str()
+        ->check(CLI::Range(0.0, 3600.0));
     if (const int rc = polardot::parse_command_line(app, argc, argv, "polardot-shade"); rc >= 0) {
         return rc;
     }
@@ -156,7 +160,10 @@ int main(int argc, char** argv) {
                      static_cast<unsigned long long>(r.differing_pixels),
                      r.pixels ? static_cast<double>(r.clocks) / r.pixels : 0.0, r.worst_psnr,
                      r.worst_level, rate, r.sim_seconds);
-        if (view) std::fprintf(stderr, "  window              %.1f frames per second\n", view->fps());
+        if (view) {
+            std::fprintf(stderr, "  window              %.1f frames per second\n", view->fps());
+            view->hold(hold);
+        }
         if (!summary_json.empty()) write_summary_json(summary_json, o, r);
         if (r.protocol_errors) {
             std::fprintf(stderr, "FAIL: %llu protocol errors: %s\n",

@@ -282,6 +282,31 @@ def bench_user_tools(build, args):
                 "results": args.tool_vectors} for k, v in rates.items()}
 
 
+SHADER_UNITS = ("paper7", "ikedo", "cartesian")
+
+
+def bench_shader(build, args):
+    """polardot-shade as a user runs it, each unit's Verilated shader: the
+    torus at 512 x 512, every pixel checked against the model."""
+    rates = {u: [] for u in SHADER_UNITS}
+    pixels = 0
+    with tempfile.TemporaryDirectory(prefix="polardot-bench-") as tmp:
+        out = os.path.join(tmp, "shade.json")
+        for r in range(args.reps):
+            log("polardot-shade, round %d of %d" % (r + 1, args.reps))
+            for unit in SHADER_UNITS:
+                cmd = [os.path.join(build, "polardot-shade"), "--unit", unit, "--size", "512",
+                       "-o", os.path.join(tmp, "shade.png"), "--summary-json", out]
+                s = run_json(cmd, out, tooljson.shade_summary)
+                if not s["passed"]:
+                    sys.exit("bench: %s did not pass (%d differing pixels)"
+                             % (" ".join(cmd), s["differing_pixels"]))
+                rates[unit].append(s["pixels_per_second"])
+                pixels = s["pixels"]
+    return {u: {"median": statistics.median(v), "min": min(v), "max": max(v), "reps": len(v),
+                "results": pixels} for u, v in rates.items()}
+
+
 def bench_icarus(build, args, tmp):
     """Icarus and the Verilated blocks on one set of vectors; results compared."""
     rng = random.Random(1)
@@ -870,6 +895,7 @@ def main():
     with tempfile.TemporaryDirectory(prefix="polardot-bench-") as tmp:
         data["figures"], data["trace_sizes"] = bench_main(build, args, tmp)
         data["user_tools"] = bench_user_tools(build, args)
+        data["shader"] = bench_shader(build, args)
         data["icarus"] = bench_icarus(build, args, tmp)
     data["peers"] = bench_peers(build, args)
     data["variants"] = bench_variants(build, args)

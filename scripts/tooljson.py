@@ -144,6 +144,20 @@ def formulas(text, what="polardot-accuracy --list-formulas --json"):
     return out
 
 
+def shade_summary(text, what="polardot-shade --summary-json"):
+    """polardot-shade's figures: unit, pixels, differing_pixels, seconds,
+    pixels_per_second, clocks_per_pixel, psnr_db, passed."""
+    doc = _load(text, what)
+    _tool(doc, what, "polardot-shade")
+    return {"unit": _field(doc, "unit", "string", what),
+            "pixels": _field(doc, "pixels", "count", what),
+            "differing_pixels": _field(doc, "differing_pixels", "count", what),
+            "clocks_per_pixel": _field(doc, "clocks_per_pixel", "number", what),
+            "seconds": _field(doc, "seconds", "number", what),
+            "pixels_per_second": _field(doc, "pixels_per_second", "number", what),
+            "passed": _field(doc, "passed", "bool", what)}
+
+
 def sim_summary(text, what="polardot-sim --summary-json"):
     """The summary's figures: results, seconds, results_per_second, passed,
     mismatches, clocks_per_result, design."""

@@ -7,3 +7,8 @@ add_test(NAME shade.tables_committed
                  --bump ${POLARDOT_SHADER_BUMP} --spec ${POLARDOT_SHADER_SPEC})
 set_tests_properties(shade.tables_committed PROPERTIES LABELS shade)
 polardot_catch_test(test_shade_tool shade SOURCES test_shade_tool.cpp LINKS polardot_shade)
+# --window under Xvfb: a screenshot equals the PNG (Debian's xvfb, imagemagick).
+add_test(NAME shade.window_screenshot
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window_screenshot.sh $<TARGET_FILE:polardot-shade>
+                 ${CMAKE_CURRENT_BINARY_DIR}/window)
+set_tests_properties(shade.window_screenshot PROPERTIES LABELS shade TIMEOUT 60)
