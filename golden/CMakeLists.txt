@@ -14,7 +14,8 @@ add_library(polardot_golden STATIC
     src/accuracy.cpp
     src/formulas.cpp
     src/study_cycle_model.cpp
-    src/shader.cpp)
+    src/shader.cpp
+    src/shader_cycle_model.cpp)
 # (BUILD_INTERFACE: the installed include dir is cmake/PolardotInstall.cmake's.)
 target_include_directories(polardot_golden PUBLIC
                            $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

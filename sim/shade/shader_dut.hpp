@@ -12,6 +12,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -19,6 +20,7 @@
 
 #include "harness/harness.hpp"
 #include "polardot/shader.hpp"
+#include "polardot/shader_cycle_model.hpp"
 #include "vectors/stimulus.hpp"
 
 namespace polardot::sim {
@@ -62,6 +64,8 @@ struct ShaderRunReport {
     std::vector<std::uint64_t> taken_at;  // the clock each pixel was taken in
     std::uint64_t protocol_errors = 0;
     std::string first_protocol_error;
+    std::uint64_t cycle_mismatches = 0;  // clocks where the cycle model disagreed
+    std::string first_cycle_mismatch;
     bool timed_out = false;
 };
 
@@ -78,6 +82,8 @@ public:
     }
 
     Harness<VModel>& harness() { return harness_; }
+    // Compare every clock with a cycle model (docs/shader.md), from now on.
+    void attach(ShaderCycleModel* model) { cycle_ = model; }
     VModel& top() { return harness_.top(); }
 
     // Reset for `clocks` clocks, checking that nothing is offered or taken.
@@ -86,6 +92,7 @@ public:
         idle_inputs();
         t.rst_ni = 0;
         for (int i = 0; i < clocks; ++i) {
+            if (cycle_) cycle_->edge(ShaderCycleIn{false, false, {}, false}, std::nullopt);
             harness_.eval();
             if (t.s_axis_tready || t.m_axis_tvalid || t.s_axil_awready || t.s_axil_arready)
                 ++reset_errors_;
@@ -156,7 +163,18 @@ public:
             const AxilResult response{static_cast<std::uint32_t>(t.s_axil_rdata),
                                       b_take ? int{t.s_axil_bresp} : int{t.s_axil_rresp},
                                       harness_.clocks(), next_pixel};
+            const bool bvalid_before = t.s_axil_bvalid;
+            ShaderCycleIn cin{true, offering, offering ? pixels[next_pixel] : ShaderPixelIn{},
+                              out_ready};
+            if (cycle_) compare_cycle(cycle_->outputs(cin), t.s_axis_tready != 0, out_valid, beat);
             harness_.tick_settled();
+            if (cycle_) {
+                // The port committed a write on this edge: its bvalid rose.
+                std::optional<shader_reg::Write> commit;
+                if (op && op->write && !bvalid_before && t.s_axil_bvalid && t.s_axil_bresp == 0)
+                    commit = shader_reg::Write{op->address, op->data};
+                cycle_->edge(cin, commit, op ? op->strb : 0xF);
+            }
             // After the edge.
             if (in_take) {
                 report_.taken_at.push_back(beat.clock);
@@ -250,6 +268,21 @@ private:
                  std::to_string(beat.clock));
     }
 
+    void compare_cycle(const ShaderCycleOut& want, bool s_ready, bool m_valid,
+                       const ShaderBeat& beat) {
+        std::string what;
+        if (want.s_ready != s_ready) what = "s_axis_tready " + std::to_string(s_ready);
+        else if (want.m_valid != m_valid) what = "m_axis_tvalid " + std::to_string(m_valid);
+        else if (m_valid && (pack_rgb(want.rgb) != beat.tdata || want.sof != beat.sof ||
+                             want.eol != beat.eol))
+            what = "m_axis_tdata " + std::to_string(beat.tdata) + " (model " +
+                   std::to_string(pack_rgb(want.rgb)) + ")";
+        if (what.empty()) return;
+        if (report_.cycle_mismatches++ == 0)
+            report_.first_cycle_mismatch =
+                "clock " + std::to_string(beat.clock) + ": RTL " + what + ", cycle model differs";
+    }
+
     void note(const std::string& what) {
         if (report_.protocol_errors++ == 0) report_.first_protocol_error = what;
     }
@@ -260,6 +293,7 @@ private:
     bool stalled_out_ = false;
     ShaderBeat held_;
     std::uint64_t reset_errors_ = 0;
+    ShaderCycleModel* cycle_ = nullptr;
 };
 
 }  // namespace polardot::sim

@@ -13,6 +13,7 @@
 #include "Vshader_ikedo.h"
 #include "Vshader_paper7.h"
 #include "polardot/shader.hpp"
+#include "polardot/shader_cycle_model.hpp"
 #include "shade/shader_dut.hpp"
 #include "tb_common.hpp"
 
@@ -89,6 +90,8 @@ void check_frames(const ShaderModel& model, const std::vector<ShaderPixelIn>& in
     INFO("seed " << seed);
     REQUIRE_FALSE(r.timed_out);
     REQUIRE(r.protocol_errors == 0);
+    INFO(r.first_cycle_mismatch);
+    CHECK(r.cycle_mismatches == 0);
     REQUIRE(r.out.size() == in.size());
     std::size_t bad = 0;
     for (std::size_t i = 0; i < in.size(); ++i) {
@@ -114,6 +117,8 @@ TEMPLATE_TEST_CASE("random pixels in three frames under bursty stalls equal the 
     const std::uint64_t seed = tb::test_seed(28);
     std::mt19937_64 rng(seed);
     Dut dut(p, "", "", "");
+    ShaderCycleModel cycle(committed_model(p), TestType::kReload);
+    dut.attach(&cycle);
     dut.reset();
     dut.wait_idle();
     constexpr std::size_t kFrame = 700;
@@ -149,6 +154,8 @@ TEMPLATE_TEST_CASE("a register write waits for the next start of frame, never ch
     const std::uint64_t seed = tb::test_seed(7);
     std::mt19937_64 rng(seed);
     Dut dut(p, "", "", "");
+    ShaderCycleModel cycle(committed_model(p), TestType::kReload);
+    dut.attach(&cycle);
     dut.reset();
     dut.wait_idle();
     const ShaderConfig reset_config{};  // the reset values
@@ -185,6 +192,8 @@ TEMPLATE_TEST_CASE("a start of frame costs no clock without pending writes and d
     const ShaderParams p = params_of<TestType>();
     std::mt19937_64 rng(3);
     Dut dut(p, "", "", "");
+    ShaderCycleModel cycle(committed_model(p), TestType::kReload);
+    dut.attach(&cycle);
     dut.reset();
     dut.wait_idle();
     auto a = random_frame(p, 100, rng);
@@ -213,6 +222,8 @@ TEMPLATE_TEST_CASE("register values out of range, byte strobes and refused acces
     using Dut = sim::ShaderDut<typename TestType::Model>;
     const ShaderParams p = params_of<TestType>();
     Dut dut(p, "", "", "");
+    ShaderCycleModel cycle(committed_model(p), TestType::kReload);
+    dut.attach(&cycle);
     dut.reset();
     dut.wait_idle();
     using namespace shader_reg;
@@ -250,6 +261,8 @@ TEMPLATE_TEST_CASE("table writes reach the pixels; a refused write to the active
     ShaderModel model = committed_model(p);
     std::mt19937_64 rng(11);
     Dut dut(p, "", "", "");
+    ShaderCycleModel cycle(committed_model(p), TestType::kReload);
+    dut.attach(&cycle);
     dut.reset();
     dut.wait_idle();
     // Bank 1: a ramp; bank 0 (active): every write refused.
@@ -281,6 +294,8 @@ TEMPLATE_TEST_CASE("STATUS counts starts of frame and shows the pending bit and 
     const ShaderParams p = params_of<TestType>();
     std::mt19937_64 rng(5);
     Dut dut(p, "", "", "");
+    ShaderCycleModel cycle(committed_model(p), TestType::kReload);
+    dut.attach(&cycle);
     dut.reset();
     dut.wait_idle();
     CHECK(dut.read(shader_reg::kStatus).data == 0U);
@@ -296,6 +311,8 @@ TEMPLATE_TEST_CASE("nothing is offered or taken in reset, and a reset mid-stream
     const ShaderModel model = committed_model(p);
     std::mt19937_64 rng(9);
     Dut dut(p, "", "", "");
+    ShaderCycleModel cycle(committed_model(p), TestType::kReload);
+    dut.attach(&cycle);
     dut.reset();
     dut.wait_idle();
     const ShaderConfig c1 = random_config(p, rng);
@@ -325,6 +342,8 @@ TEMPLATE_TEST_CASE("the bump table and the background reach the pixels", "[shade
                            blinn_spec_bank(p.spec_a, 32.0), blinn_spec_bank(p.spec_a, 8.0));
     std::mt19937_64 rng(13);
     Dut dut(p, "", "", "");
+    ShaderCycleModel cycle(committed_model(p), TestType::kReload);
+    dut.attach(&cycle);
     dut.reset();
     dut.wait_idle();
     ShaderConfig c;
