@@ -10,6 +10,7 @@
 #include <string>
 #include <unistd.h>
 
+#include "Vshader_cart.h"
 #include "Vshader_ikedo.h"
 #include "Vshader_paper7.h"
 #include "polardot/angles.hpp"
@@ -228,11 +229,10 @@ ShadeResult shade(const ShadeOptions& o, const FrameSink& on_frame) {
             return run_frames<Vshader_paper7>(o, on_frame);
         case ShaderUnit::ikedo:
             return run_frames<Vshader_ikedo>(o, on_frame);
-        default:
-            break;
+        case ShaderUnit::cartesian:
+            return run_frames<Vshader_cart>(o, on_frame);
     }
-    throw std::invalid_argument(std::string("no Verilated shader with unit ") +
-                                shader_unit_name(o.unit));
+    throw std::invalid_argument("no Verilated shader for that unit");
 }
 
 }  // namespace polardot::render

@@ -10,8 +10,10 @@
 #include <string>
 #include <vector>
 
+#include "Vshader_cart.h"
 #include "Vshader_ikedo.h"
 #include "Vshader_paper7.h"
+#include "Vshader_paper7_lh.h"
 #include "polardot/shader.hpp"
 #include "polardot/shader_cycle_model.hpp"
 #include "shade/shader_dut.hpp"
@@ -26,18 +28,34 @@ using namespace polardot;
 struct Paper7 {
     using Model = Vshader_paper7;
     static constexpr ShaderUnit kUnit = ShaderUnit::paper7;
+    static constexpr bool kPixelLh = false;
     static constexpr std::uint64_t kReload = 0;
 };
 struct Ikedo {
     using Model = Vshader_ikedo;
     static constexpr ShaderUnit kUnit = ShaderUnit::ikedo;
+    static constexpr bool kPixelLh = false;
     static constexpr std::uint64_t kReload = (1U << 10) + 7;  // 2^(A-2) + 7
+};
+struct Cart {
+    using Model = Vshader_cart;
+    static constexpr ShaderUnit kUnit = ShaderUnit::cartesian;
+    static constexpr bool kPixelLh = false;
+    static constexpr std::uint64_t kReload = 5;  // L's and H's components
+};
+// (7) with L and H in every pixel (a point light, a near viewer).
+struct Paper7Lh {
+    using Model = Vshader_paper7_lh;
+    static constexpr ShaderUnit kUnit = ShaderUnit::paper7;
+    static constexpr bool kPixelLh = true;
+    static constexpr std::uint64_t kReload = 0;
 };
 
 template <class Build>
 ShaderParams params_of() {
     ShaderParams p;
     p.unit = Build::kUnit;
+    p.pixel_lh = Build::kPixelLh;
     return p;
 }
 
@@ -57,6 +75,12 @@ std::vector<ShaderPixelIn> random_frame(const ShaderParams& p, std::size_t n, st
         px[i].u = static_cast<std::uint32_t>(rng()) & 0xFF;
         px[i].v = static_cast<std::uint32_t>(rng()) & 0xFF;
         px[i].fg = (rng() % 10) != 0;
+        if (p.pixel_lh) {  // a light and a viewer of the pixel's own
+            px[i].alpha_l = static_cast<std::uint32_t>(rng()) & mask;
+            px[i].beta_l = static_cast<std::uint32_t>(rng()) & mask;
+            px[i].alpha_h = static_cast<std::uint32_t>(rng()) & mask;
+            px[i].beta_h = static_cast<std::uint32_t>(rng()) & mask;
+        }
         px[i].sof = i == 0;
         px[i].eol = (i % 17) == 16;
     }
@@ -110,7 +134,7 @@ void check_frames(const ShaderModel& model, const std::vector<ShaderPixelIn>& in
 
 }  // namespace
 
-TEMPLATE_TEST_CASE("random pixels in three frames under bursty stalls equal the model", "[shade]", Paper7, Ikedo) {
+TEMPLATE_TEST_CASE("random pixels in three frames under bursty stalls equal the model", "[shade]", Paper7, Ikedo, Cart, Paper7Lh) {
     using Dut = sim::ShaderDut<typename TestType::Model>;
     const ShaderParams p = params_of<TestType>();
     const ShaderModel model = committed_model(p);
@@ -147,7 +171,7 @@ TEMPLATE_TEST_CASE("random pixels in three frames under bursty stalls equal the 
     for (const auto& op : r.ops) CHECK(op.resp == 0);
 }
 
-TEMPLATE_TEST_CASE("a register write waits for the next start of frame, never changes a started one", "[shade]", Paper7, Ikedo) {
+TEMPLATE_TEST_CASE("a register write waits for the next start of frame, never changes a started one", "[shade]", Paper7, Ikedo, Cart, Paper7Lh) {
     using Dut = sim::ShaderDut<typename TestType::Model>;
     const ShaderParams p = params_of<TestType>();
     const ShaderModel model = committed_model(p);
@@ -187,7 +211,7 @@ TEMPLATE_TEST_CASE("a register write waits for the next start of frame, never ch
     }
 }
 
-TEMPLATE_TEST_CASE("a start of frame costs no clock without pending writes and drains the pipeline with them", "[shade]", Paper7, Ikedo) {
+TEMPLATE_TEST_CASE("a start of frame costs no clock without pending writes and drains the pipeline with them", "[shade]", Paper7, Ikedo, Cart, Paper7Lh) {
     using Dut = sim::ShaderDut<typename TestType::Model>;
     const ShaderParams p = params_of<TestType>();
     std::mt19937_64 rng(3);
@@ -218,7 +242,7 @@ TEMPLATE_TEST_CASE("a start of frame costs no clock without pending writes and d
     CHECK((dut.read(shader_reg::kStatus).data & 1U) == 0U);  // latched
 }
 
-TEMPLATE_TEST_CASE("register values out of range, byte strobes and refused accesses are defined", "[shade]", Paper7, Ikedo) {
+TEMPLATE_TEST_CASE("register values out of range, byte strobes and refused accesses are defined", "[shade]", Paper7, Ikedo, Cart, Paper7Lh) {
     using Dut = sim::ShaderDut<typename TestType::Model>;
     const ShaderParams p = params_of<TestType>();
     Dut dut(p, "", "", "");
@@ -255,7 +279,7 @@ TEMPLATE_TEST_CASE("register values out of range, byte strobes and refused acces
     CHECK(dut.read(0x1FFC).resp == 3);
 }
 
-TEMPLATE_TEST_CASE("table writes reach the pixels; a refused write to the active bank changes nothing", "[shade]", Paper7, Ikedo) {
+TEMPLATE_TEST_CASE("table writes reach the pixels; a refused write to the active bank changes nothing", "[shade]", Paper7, Ikedo, Cart, Paper7Lh) {
     using Dut = sim::ShaderDut<typename TestType::Model>;
     const ShaderParams p = params_of<TestType>();
     ShaderModel model = committed_model(p);
@@ -289,7 +313,7 @@ TEMPLATE_TEST_CASE("table writes reach the pixels; a refused write to the active
     }
 }
 
-TEMPLATE_TEST_CASE("STATUS counts starts of frame and shows the pending bit and the active bank", "[shade]", Paper7, Ikedo) {
+TEMPLATE_TEST_CASE("STATUS counts starts of frame and shows the pending bit and the active bank", "[shade]", Paper7, Ikedo, Cart, Paper7Lh) {
     using Dut = sim::ShaderDut<typename TestType::Model>;
     const ShaderParams p = params_of<TestType>();
     std::mt19937_64 rng(5);
@@ -305,7 +329,7 @@ TEMPLATE_TEST_CASE("STATUS counts starts of frame and shows the pending bit and 
     CHECK(dut.read(shader_reg::kStatus).data == ((3U << 16) | 4U));  // 3 frames, bank 1, none pending
 }
 
-TEMPLATE_TEST_CASE("nothing is offered or taken in reset, and a reset mid-stream starts clean", "[shade]", Paper7, Ikedo) {
+TEMPLATE_TEST_CASE("nothing is offered or taken in reset, and a reset mid-stream starts clean", "[shade]", Paper7, Ikedo, Cart, Paper7Lh) {
     using Dut = sim::ShaderDut<typename TestType::Model>;
     const ShaderParams p = params_of<TestType>();
     const ShaderModel model = committed_model(p);
@@ -334,7 +358,7 @@ TEMPLATE_TEST_CASE("nothing is offered or taken in reset, and a reset mid-stream
     CHECK(dut.read(shader_reg::kLight).data == 0U);
 }
 
-TEMPLATE_TEST_CASE("the bump table and the background reach the pixels", "[shade]", Paper7, Ikedo) {
+TEMPLATE_TEST_CASE("the bump table and the background reach the pixels", "[shade]", Paper7, Ikedo, Cart, Paper7Lh) {
     using Dut = sim::ShaderDut<typename TestType::Model>;
     const ShaderParams p = params_of<TestType>();
     const ShaderModel model = committed_model(p);
