@@ -7,7 +7,8 @@
 # deterministic figures (cell counts, accuracies, clocks per result).
 # `make docs` rewrites them.  The synth block reads the synth test's output.
 foreach(block IN ITEMS synth-table sim-summary accuracy-table cost-summary bench-summary
-                       render-summary render-caption verify-summary mutation-table narrow-table)
+                       render-summary render-caption shade-summary verify-summary mutation-table
+                       narrow-table)
   string(REPLACE "-" "_" tname ${block})
   add_test(NAME docs.${tname}
            COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs.py check --fast --only ${block}
