@@ -146,7 +146,8 @@ int main(int argc, char** argv) {
             if (f.index == 0 && !reference.empty()) write_png(reference, f.reference);
             if (view) view->show(f.rtl);
         });
-        const double rate = r.sim_seconds > 0 ? r.pixels / r.sim_seconds : 0.0;
+        const double pixels = static_cast<double>(r.pixels);
+        const double rate = r.sim_seconds > 0 ? pixels / r.sim_seconds : 0.0;
         std::fprintf(stderr,
                      "polardot-shade: %s, %dx%d, %d frame%s, unit %s\n"
                      "  pixels              %llu through the RTL, each checked against the model\n"
@@ -158,7 +159,7 @@ int main(int argc, char** argv) {
                      scene_name.c_str(), o.size, o.size, r.frames, r.frames == 1 ? "" : "s",
                      unit_name.c_str(), static_cast<unsigned long long>(r.pixels),
                      static_cast<unsigned long long>(r.differing_pixels),
-                     r.pixels ? static_cast<double>(r.clocks) / r.pixels : 0.0, r.worst_psnr,
+                     r.pixels ? static_cast<double>(r.clocks) / pixels : 0.0, r.worst_psnr,
                      r.worst_level, rate, r.sim_seconds);
         if (view) {
             std::fprintf(stderr, "  window              %.1f frames per second\n", view->fps());

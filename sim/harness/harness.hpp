@@ -55,6 +55,7 @@ public:
         // Even none: a model whose ROMs ask for a plusarg aborts unless the
         // context has been given its arguments.
         std::vector<const char*> argv;
+        argv.reserve(args.size());
         for (const std::string& arg : args) argv.push_back(arg.c_str());
         context_->commandArgsAdd(static_cast<int>(argv.size()), argv.data());
         // $value$plusargs reads the thread's context: make it this one.

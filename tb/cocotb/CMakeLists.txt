@@ -32,3 +32,25 @@ endforeach()
 set_tests_properties(cocotb.icarus PROPERTIES TIMEOUT 300)
 set_tests_properties(cocotb.verilator PROPERTIES TIMEOUT 600 COST 55)  # started early
 set_tests_properties(cocotb.verilator_more PROPERTIES TIMEOUT 600 LABELS "cocotb;long")
+
+# The shader polardot_shader under cocotb (test_polardot_shader.py, run by
+# test_shader_runner.py into build/cocotb/shader-<sim>-<set>; results from
+# polardot.shade()).  cocotb.shader_icarus runs the three units at 12/12 and
+# two sets at other widths on Icarus (about 25 s on one core);
+# cocotb.shader_more the 16/16 set on Icarus and every set on Verilator, a
+# C++ build of about 15 s each (make tidy).
+set(shader_more "verilator or a16c16")
+foreach(run "shader_icarus|icarus and not (${shader_more})" "shader_more|${shader_more}")
+  string(REPLACE "|" ";" run "${run}")
+  list(GET run 0 name)
+  list(GET run 1 select)
+  add_test(NAME cocotb.${name}
+           COMMAND ${POLARDOT_VENV}/bin/python -m pytest -q -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/test_shader_runner.py -k ${select})
+  set_tests_properties(cocotb.${name} PROPERTIES
+                       LABELS cocotb
+                       FIXTURES_REQUIRED polardot_python
+                       ENVIRONMENT "POLARDOT_BUILD=${PROJECT_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1")
+endforeach()
+set_tests_properties(cocotb.shader_icarus PROPERTIES TIMEOUT 300 COST 30)
+set_tests_properties(cocotb.shader_more PROPERTIES TIMEOUT 900 LABELS "cocotb;long")

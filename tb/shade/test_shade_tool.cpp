@@ -43,7 +43,7 @@ TEST_CASE("every scene's frame through the RTL equals the model, with its PSNR f
         INFO("scene " << static_cast<int>(scene) << ": " << r.first_difference << r.first_protocol_error);
         CHECK(r.passed());
         CHECK(frames == 1);
-        CHECK(r.pixels == 64U * 64U);
+        CHECK(r.pixels == std::uint64_t{64} * 64U);
         // The dot products are within 2 LSB (2^-11) of the exact ones; a
         // Blinn term at n = 32 moves by at most 32 x 2^-11 x 255 / 2 levels
         // through ks = 1: about 2 levels, plus the table's step near N.H = 1.
