@@ -38,7 +38,7 @@ set_tests_properties(cocotb.verilator_more PROPERTIES TIMEOUT 600 LABELS "cocotb
 # polardot.shade()).  cocotb.shader_icarus runs the three units at 12/12 and
 # two sets at other widths on Icarus (about 25 s on one core);
 # cocotb.shader_more the 16/16 set on Icarus and every set on Verilator, a
-# C++ build of about 15 s each (make tidy).
+# C++ build of about 15 s each (label shade_long: make shade-check).
 set(shader_more "verilator or a16c16")
 foreach(run "shader_icarus|icarus and not (${shader_more})" "shader_more|${shader_more}")
   string(REPLACE "|" ";" run "${run}")
@@ -53,4 +53,4 @@ foreach(run "shader_icarus|icarus and not (${shader_more})" "shader_more|${shade
                        ENVIRONMENT "POLARDOT_BUILD=${PROJECT_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1")
 endforeach()
 set_tests_properties(cocotb.shader_icarus PROPERTIES TIMEOUT 300 COST 30)
-set_tests_properties(cocotb.shader_more PROPERTIES TIMEOUT 900 LABELS "cocotb;long")
+set_tests_properties(cocotb.shader_more PROPERTIES TIMEOUT 900 LABELS "cocotb;shade_long")
