@@ -43,7 +43,9 @@ bool same_as_fresh(const std::string& path, Write write) {
 int main(int argc, char** argv) {
     CLI::App app{
         "polardot-shader-tables: write the shader's bump table (procedural dimples, Kim's angular\n"
-        "perturbation) and its specular table (two banks of Blinn's (N.H)^n), as $readmemh files."};
+        "perturbation) and its specular table (two banks of Blinn's (N.H)^n), as $readmemh files.\n"
+        "Exit 0: written (--check: the files equal a fresh generation); 1: --check found a\n"
+        "difference; 2: bad options, an unreadable file or a write error."};
     polardot::ShaderParams params;
     double strength = 16.0;
     double exponent0 = 32.0, exponent1 = 8.0;
