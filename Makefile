@@ -8,7 +8,7 @@ PROM    := $(BUILD)/polardot-prom
 SEED    ?= 1
 RANDOM_VECTORS ?= 100000
 
-.PHONY: help deps venv configure build test shade shader-report tidy bitstream prog board-check test-sanitize fuzz formal mutate narrow soak sim sim-sc wave wave-fst wave-png prom lint synth report render bench verify-exhaustive docs docs-check clean
+.PHONY: help deps venv configure build test shade shade-check shader-report tidy bitstream prog board-check test-sanitize fuzz formal mutate narrow soak sim sim-sc wave wave-fst wave-png prom lint synth report render bench verify-exhaustive docs docs-check clean
 
 help:
 	@echo "polardot make targets:"

@@ -8,12 +8,13 @@
 # `make docs` rewrites them.  The synth block reads the synth test's output.
 foreach(block IN ITEMS synth-table sim-summary accuracy-table cost-summary bench-summary
                        render-summary render-caption shade-summary verify-summary mutation-table
-                       narrow-table)
+                       narrow-table shader-cost)
   string(REPLACE "-" "_" tname ${block})
   add_test(NAME docs.${tname}
            COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs.py check --fast --only ${block}
                    --build ${PROJECT_BINARY_DIR})
-  # 77: bench-summary before any `make bench` (no docs/performance.json)
+  # 77: bench-summary before any `make bench` (no docs/performance.json),
+  # shader-cost before any `make shader-report` (no docs/shader-cost.json)
   set_tests_properties(docs.${tname} PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 endforeach()
 set_tests_properties(docs.synth_table PROPERTIES FIXTURES_REQUIRED synth_out)

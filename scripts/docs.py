@@ -36,6 +36,7 @@ The blocks and what each is made from (all from the current tree and build):
   render-caption again into a temporary directory), and the README's caption
   shade-summary  polardot-shade's summary of make shade's frame for each unit
                  (rendered again into a temporary directory)
+  shader-cost    docs/shader-cost.json (make shader-report)
 
 `check` compares what is deterministic: cell counts, accuracies, clocks per
 result, vector counts.  Times and rates (marked volatile per block) are
@@ -68,6 +69,7 @@ EXPECTED = {
     "bench-summary": ["README.md"],
     "render-summary": ["docs/render.md"],
     "shade-summary": ["docs/shader.md"],
+    "shader-cost": ["docs/shader.md"],
     "verify-summary": ["README.md"],
     "render-caption": ["README.md"],
     "mutation-table": ["docs/verification.md"],
@@ -83,6 +85,7 @@ VOLATILE = {
     "bench-summary": [],
     "render-summary": [r"(render time\s+).*"],
     "shade-summary": [r"(pixels per second\s+).*"],
+    "shader-cost": [r"(; run time ).*? min\."],
     "verify-summary": [],
     "render-caption": [],
     "mutation-table": [],
@@ -387,6 +390,14 @@ def gen_narrow_table(ctx):
         return narrow.doc_text(json.load(f))
 
 
+def gen_shader_cost(ctx):
+    import shader_cost  # scripts/shader_cost.py: the record and its block
+    if not os.path.exists(shader_cost.RECORD):
+        raise NotMeasured("%s missing: make shader-report writes it" % shader_cost.RECORD)
+    with open(shader_cost.RECORD) as f:
+        return shader_cost.doc_text(json.load(f))
+
+
 def gen_verify_summary(ctx):
     recs = verify_records()
     if not recs:
@@ -430,6 +441,7 @@ GENERATORS = {
     "bench-summary": gen_bench_summary,
     "mutation-table": gen_mutation_table,
     "narrow-table": gen_narrow_table,
+    "shader-cost": gen_shader_cost,
 }
 
 
