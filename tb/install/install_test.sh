@@ -164,7 +164,9 @@ else
     "$consumer/find-package-consumer" --rtl "$a" "$c" 256 "$tmp/$w.txt" ||
       fail "the installed RTL at $a/$c differs from the golden model"
   done
-  n_sets="$(echo "$want_tables" | grep -c .)"
+  # One width set per PROM1 table (the shader's bump and specular tables
+  # are installed too, but are no width set).
+  n_sets="$(echo "$want_tables" | grep -c '^polardot_cos_a[0-9]*_c[0-9]*\.hex$')"
   [ "$n_vvp" -eq "$n_sets" ] ||
     fail "the consumer compiled the installed RTL at $n_vvp width sets, not $n_sets (no iverilog?)"
 fi
