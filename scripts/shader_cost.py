@@ -625,6 +625,11 @@ def fit_words(record):
     return out
 
 
+def in_unit(cp):
+    """Whether a critical path runs through the dot-product unit (u_dot)."""
+    return any(".u_dot." in t or t.startswith("u_dot.") for t in cp["through"] + [cp["from"], cp["to"]])
+
+
 def path_rows(record):
     """The critical path at the slowest seed of each placed run, and at how
     many seeds the path ends at the same signal."""
@@ -641,8 +646,10 @@ def path_rows(record):
         ice = ""
         if run["device"] == "up5k" and it.get("path"):
             ice = "%.1f MHz: %s" % (it["dsp_timed_mhz"], " → ".join([p for p in it["path"] if p][:6]))
+        inside = sum(1 for sd in seeds if in_unit(sd["critical_path"]))
         rows.append([UNIT_INFO[run["unit"]]["label"], run["device"].upper(),
                      TOOLCHAIN_NAMES[run["toolchain"]], worst["seed"], "%.1f" % worst["fmax_mhz"],
+                     "%d of %d" % (inside, len(seeds)),
                      " → ".join(through[:6]) + (" …" if len(through) > 6 else ""),
                      ", ".join(cp["rtl"][:4]) or "—",
                      "%s of %d" % (same, len(seeds)), ice or "—"])
@@ -716,17 +723,78 @@ def verdict_words(record):
                 why.append("not fewer of LUT4, EBR or DSP")
             if not o["faster"]:
                 why.append("not faster")
+            where = "the %s, %s's tools" % (dev.upper(), TOOLCHAIN_NAMES[tc])
             if "unplaced" in o:
-                head = "**(7) fits, %s does not** (%s)" % (other, o["unplaced"])
-                speed = "(7) runs at %.1f MHz (median, %s)" % (
-                    run_figures(find_run(record, 0, dev, tc))["judged"]["median"],
-                    run_figures(find_run(record, 0, dev, tc))["judged_by"])
+                base = run_figures(find_run(record, 0, dev, tc))
+                head = "**(7) fits, %s does not**, on %s (%s)" % (other, where, o["unplaced"])
+                speed = "(7) runs at %.1f MHz (median, %s)" % (base["judged"]["median"],
+                                                               base["judged_by"])
             elif o["wins"]:
-                head = "**(7) wins**"
+                head = "**(7) wins** against %s on %s" % (other, where)
             else:
-                head = "**(7) does not win** (%s)" % "; ".join(why)
-            out.append("%s against %s on the %s, %s's tools: (7) needs %s; %s." %
-                       (head, other, dev.upper(), TOOLCHAIN_NAMES[tc], ", ".join(bits), speed))
+                head = "**(7) does not win** against %s on %s (%s)" % (other, where, "; ".join(why))
+            out.append("%s: (7) needs %s; %s." % (head, ", ".join(bits), speed))
+    return out
+
+
+def _span(vals, fmt="%.2f"):
+    vals = sorted(vals)
+    if not vals:
+        return "-"
+    lo, hi = fmt % vals[0], fmt % vals[-1]
+    return lo if lo == hi else "%s to %s" % (lo, hi)
+
+
+def verdict_summary(record):
+    """One sentence per other unit over every device and toolchain: the
+    spans of its counts as multiples of (7)'s and of (7)'s Fmax over its
+    own, and in how many of the comparisons (7) wins."""
+    by = {}
+    for c in verdict(record):
+        for unit, o in c["others"].items():
+            by.setdefault(unit, []).append(o)
+    out = []
+    for unit, os_ in sorted(by.items()):
+        have = [o for o in os_ if "measures" in o]
+        parts = []
+        for key in ("lut4", "ebr", "dsp"):
+            r = [o["measures"][key]["ratio"] for o in have if o["measures"][key]["ratio"] is not None]
+            if r:
+                parts.append("%s %s times (7)'s" % (MEASURE_NAMES[key], _span(r)))
+        f = [o["fmax"]["ratio"] for o in have if "fmax" in o]
+        if f:
+            parts.append("(7)'s Fmax %s times its own" % _span(f))
+        unplaced = sum(1 for o in have if "unplaced" in o) + sum(1 for o in os_ if "missing" in o)
+        wins = sum(1 for o in os_ if o.get("wins"))
+        words = {k: sorted({o["measures"][k]["verdict"] for o in have}) for k in ("lut4", "ebr", "dsp")}
+        fw = sorted({o["fmax"]["verdict"] for o in have if "fmax" in o})
+        out.append("against %s: %s; (7) wins in %d of %d (devices and toolchains)%s; by LUT4 %s, by EBR "
+                   "%s, by DSP %s, by Fmax %s" % (
+                       UNIT_INFO[unit]["name"], "; ".join(parts), wins, len(os_),
+                       ", and it fits where the other does not in %d" % unplaced if unplaced else "",
+                       " / ".join(words["lut4"]), " / ".join(words["ebr"]), " / ".join(words["dsp"]),
+                       " / ".join(fw) or "-"))
+    return out
+
+
+def capacity_error(seed):
+    """A seed nextpnr could not place for want of room: not a tool failure."""
+    util = seed.get("utilisation") or {}
+    return bool(seed.get("error")) and (any(u > t for u, t in util.values())
+                                        or "Failed to expand region" in seed["error"])
+
+
+def failures_of(record):
+    """What makes the run fail: a synthesis that failed (not one redone
+    another way), a seed nextpnr failed on other than for want of room."""
+    out = []
+    for run in record["runs"]:
+        who = "u%d %s %s" % (run["unit"], run["device"], run["toolchain"])
+        if run.get("status", "").startswith("synthesis failed"):
+            out.append("%s: %s" % (who, run["status"]))
+        for sd in run.get("seeds") or []:
+            if sd.get("error") and not capacity_error(sd):
+                out.append("%s seed %d: %s" % (who, sd["seed"], sd["error"]))
     return out
 
 
@@ -754,7 +822,8 @@ def doc_text(record):
     return pages.render(
         "shader-cost.md.j2",
         record=record, rows=table_rows(record), dsp_rows=dsp_rows(record),
-        path_rows=path_rows(record), goals=goal_words(record), fit=fit_words(record), verdicts=verdict_words(record),
+        path_rows=path_rows(record), goals=goal_words(record), fit=fit_words(record),
+        verdict_summary=verdict_summary(record), verdicts=verdict_words(record),
         truga=truga_words(record), versions=versions, harness=harness, freq=FREQ_MHZ,
         seeds={tc: record.get("seeds", {}).get(tc) for tc in record.get("toolchains_run", [])},
         toolchain_names=TOOLCHAIN_NAMES, minutes=round(record.get("wall_seconds", 0) / 60.0, 1),
@@ -1077,7 +1146,7 @@ class Runner:
             self.save(name, res)
         with self.lock:
             run["seeds"].append(res)
-            if res.get("error"):
+            if res.get("error") and not capacity_error(res):
                 self.failures.append("u%d %s %s seed %d: %s" % (unit, device, tc, seed, res["error"]))
         log("u%d %s %s seed %d: %s%s (%.0f s)" % (
             unit, device, tc, seed, "%.1f MHz" % res["fmax_mhz"] if res.get("fmax_mhz") else res.get("error"),
@@ -1172,13 +1241,14 @@ def measure(args):
         },
         "runs": [{k: v for k, v in run.items() if k != "seeds_wanted"} for run in runs],
         "wall_seconds": round(time.monotonic() - start),
-        "failures": [rel_text(f) for f in r.failures],
     }
+    record["failures"] = [rel_text(f) for f in failures_of(record)  # and a step's own exception
+                          + [f for f in r.failures if not re.match(r"u\d ", f)]]
     record["tool_seconds"] = {tc: round(sum(s.get("seconds", 0) for run in runs if run["toolchain"] == tc
                                             for s in list(run["synth"].values()) + run["seeds"]))
                               for tc in toolchains}
     record["summary"] = summary(record)
-    return record, r.failures
+    return record, record["failures"]
 
 
 def summary(record):
@@ -1222,6 +1292,8 @@ def main(argv=None):
         if a.json:  # the summary again, from the measured figures
             from pages import write_atomic
             record["summary"] = summary(record)
+            record["failures"] = failures_of(record) + [f for f in record.get("failures", [])
+                                                        if not re.match(r"u\d ", f)]
             write_atomic(a.json, json.dumps(record, indent=1, sort_keys=True) + "\n")
             log("wrote %s" % rel(os.path.abspath(a.json)))
     else:

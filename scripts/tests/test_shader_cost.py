@@ -294,14 +294,14 @@ def test_the_verdict_follows_the_numbers():
     assert ik["more"] == ["ebr"] and not ik["wins"]
     rec["runs"][1]["synth"]["plain"]["resources"]["ebr"] = 27
     words = " ".join(sc.verdict_words(rec))
-    assert "**(7) wins** against Ikedo's patent form on the HX8K, Debian's tools" in words
+    assert "**(7) wins** against Ikedo's patent form on the HX8K, Debian's tools:" in words
     assert "(7) needs fewer LUT4 (Ikedo: 1.09 times (7)'s), fewer flip-flops" in words
     assert "about as many EBR (Ikedo: 0.96 times (7)'s)" not in words  # 27 now: fewer
     assert "fewer EBR (Ikedo: 1.04 times (7)'s)" not in words  # 27 / 26 is within the tie
     assert "no DSP (neither uses any)" in words
     assert "its Fmax is higher: 151.0 against 140.0 MHz" in words
-    assert ("**(7) does not win** (more LUT4, EBR; not faster) against the Cartesian (1) on the HX8K"
-            in words)
+    assert ("**(7) does not win** against the Cartesian (1) on the HX8K, Debian's tools (more LUT4, EBR; "
+            "not faster)" in words)
     up = next(c for c in sc.verdict(rec) if c["device"] == "up5k")
     assert up["others"][2] == {"missing": "does not fit: LUT4 6000 of 5280", "wins": None}
 
@@ -332,7 +332,10 @@ def test_block_is_made_of_the_record_and_its_time_is_volatile():
     assert "| (7) | Debian | 1152 | 1172 | 26 | 14 | no: SB_MAC16 14 of 8 |" in text
     assert "| (1) | UP5K | Debian | — |" in text
     assert "harness adds 24 LUT4 and 153 flip-flops" in text
-    assert "| (7) | HX8K | Debian | 3 | 149.0 | lum_q → col_g_q | rtl/polardot_shader.v:427 | 2 of 3 |" in text
+    assert ("| (7) | HX8K | Debian | 3 | 149.0 | 0 of 3 | lum_q → col_g_q | rtl/polardot_shader.v:427 | 2 of 3 |"
+            in text)
+    assert sc.in_unit({"from": "g_unit7.u_dot.u_comb_l.sum5_m", "to": "x", "through": []})
+    assert not sc.in_unit({"from": "lum_q", "to": "col_g_q", "through": ["lum_q", "col_g_q"]})
     assert "run time 10.0 min" in text
     rec2 = dict(rec, wall_seconds=1200)
     assert docs.mask("shader-cost", sc.doc_text(rec2)) == docs.mask("shader-cost", text)
@@ -409,6 +412,17 @@ def test_dsp_fit_script_selects_the_multipliers():
     assert "synth_ice40 -top shader_harness -run coarse:map_ram" in sc.yosys_script(1, "lutmul", "B")
 
 
+def test_failures_leave_out_what_does_not_fit():
+    rec = record()
+    rec["runs"][0]["seeds"].append({"seed": 9, "error": "Failed to expand region (0, 0) |_> (25, 31) of "
+                                    "5288 ICESTORM_LCs", "utilisation": {"ICESTORM_LC": [5288, 5280]}})
+    assert sc.failures_of(rec) == []
+    rec["runs"][0]["seeds"].append({"seed": 10, "error": "exit -9", "utilisation": {}})
+    rec["runs"][1]["status"] = "synthesis failed: ERROR: no such module"
+    assert sc.failures_of(rec) == ["u0 hx8k debian seed 10: exit -9",
+                                   "u1 hx8k debian: synthesis failed: ERROR: no such module"]
+
+
 def test_summary_is_data():
     s = sc.summary(record())
     json.dumps(s)
@@ -429,6 +443,10 @@ def test_a_unit_nextpnr_cannot_place_does_not_fit():
     up = next(c for c in sc.verdict(rec) if c["device"] == "up5k")["others"][2]
     assert up["wins"] is None and up["unplaced"].startswith("does not fit at placement")
     words = " ".join(sc.verdict_words(rec))
-    assert "**(7) fits, the Cartesian (1) does not** (does not fit at placement: 5288 of 5280" in words
+    assert ("**(7) fits, the Cartesian (1) does not**, on the UP5K, Debian's tools (does not fit at "
+            "placement: 5288 of 5280" in words)
+    summ = " ".join(sc.verdict_summary(rec))
+    assert "against the Cartesian (1): LUT4 0.82 to 1.19 times (7)'s" in summ
+    assert "(7) wins in 0 of 2 (devices and toolchains), and it fits where the other does not in 1" in summ
     assert "(7) runs at 32.0 MHz (median, icetime)" in words
     assert "| (1) | UP5K (-dsp, the widest products to the 8 SB_MAC16) | Debian | 4350 |" in sc.doc_text(rec)
