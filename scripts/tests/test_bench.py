@@ -52,6 +52,8 @@ def data():
                    "verilated": {"bare/pipe": f(1.66e7), "check/pipe": f(7.91e6),
                                  "bare/seq": f(7.64e6), "check/seq": f(4.12e6)},
                    "icarus": {"pipe": f(4.29e4), "seq": f(2.49e4)}},
+        "shader": {u: f(m) for u, m in (("paper7", 5.1e6), ("ikedo", 5.0e6),
+                                        ("cartesian", 4.9e6))},
         "variants": variants,
         "peers": {"vectors": 1000000, "figures": {
             "verilator-debian": dict(f(1.30e7), version="Verilator 5.006", agree=True),
@@ -168,6 +170,7 @@ def test_main_keeps_its_figures_and_the_page_renders_again_from_them(tmp_path, m
     monkeypatch.setattr(bench, "tools", lambda: d["tools"])
     monkeypatch.setattr(bench, "bench_main", lambda build, args, tmp: (d["figures"], d["trace_sizes"]))
     monkeypatch.setattr(bench, "bench_user_tools", lambda build, args: d["user_tools"])
+    monkeypatch.setattr(bench, "bench_shader", lambda build, args: d["shader"])
     monkeypatch.setattr(bench, "bench_icarus", lambda build, args, tmp: d["icarus"])
     monkeypatch.setattr(bench, "bench_variants", lambda build, args: d["variants"])
     monkeypatch.setattr(bench, "bench_peers", lambda build, args: d["peers"])
@@ -175,6 +178,7 @@ def test_main_keeps_its_figures_and_the_page_renders_again_from_them(tmp_path, m
     monkeypatch.setattr(sys, "argv", ["bench.py", "--out", str(page), "--json", str(saved)])
     bench.main()
     first = page.read_text()
+    assert "### The shader: pixels per second" in first and "| ikedo |" in first
     kept = json.loads(saved.read_text())
     assert kept["figures"]["golden"]["min"] == d["figures"]["golden"]["min"]
     assert "verify" not in kept  # docs/verify-exhaustive-<design>.json keeps that record
