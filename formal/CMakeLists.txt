@@ -66,3 +66,27 @@ add_test(NAME formal.frames_mutants
                  --only mutant --out ${PROJECT_BINARY_DIR}/formal/frames_mutants
                  --json ${PROJECT_BINARY_DIR}/formal/frames_mutants.json)
 set_tests_properties(formal.frames_mutants PROPERTIES TIMEOUT 600 LABELS "formal;long")
+
+# The shader (formal/prove_shader.py): every property of
+# formal/polardot_shader_formal.sv proved for each unit's stand-in, and the
+# lemmas the proof takes of the reloading units proved on the real UNIT 1
+# and UNIT 2 (make test, about 1 minute on 2 cores); every cover reached
+# and each mutant of formal/shader_mutants.json rejected by each property it
+# names (label long: make tidy, after make test in CI; about 5 minutes on 2
+# cores), and the proofs at a second width set (make formal: both).
+add_test(NAME formal.shader
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/prove_shader.py
+                 --only proof,unit --jobs 1 --out ${PROJECT_BINARY_DIR}/formal/shader
+                 --json ${PROJECT_BINARY_DIR}/formal/shader.json)
+set_tests_properties(formal.shader PROPERTIES TIMEOUT 900 LABELS formal COST 60)
+add_test(NAME formal.shader_covers_mutants
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/prove_shader.py
+                 --only cover,mutant --jobs 1 --out ${PROJECT_BINARY_DIR}/formal/shader_more
+                 --json ${PROJECT_BINARY_DIR}/formal/shader_more.json)
+set_tests_properties(formal.shader_covers_mutants PROPERTIES TIMEOUT 1800 LABELS "formal;long")
+add_test(NAME formal.shader_widths
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/prove_shader.py
+                 --only proof,unit --widths 6:10:2:3:5 --jobs 1
+                 --out ${PROJECT_BINARY_DIR}/formal/shader_widths
+                 --json ${PROJECT_BINARY_DIR}/formal/shader_widths.json)
+set_tests_properties(formal.shader_widths PROPERTIES TIMEOUT 900 LABELS "formal;long")
