@@ -109,12 +109,50 @@ endfunction()
 # Waiver (sanitized builds): Verilator's trace code keeps a 64-bit signal's
 # old value in a 4-byte-aligned slot and reads it as a QData (the inline
 # chgQData of verilated_trace.h:450, compiled into each model's trace
-# files).  UBSan's alignment check alone is off for the generated model
-# sources; every other UBSan check and AddressSanitizer stay on.
+# files).  UBSan's alignment check alone is off for the libraries of
+# Verilated models (polardot_model_library: the generated sources and
+# Verilator's runtime, nothing of the project's own); every other UBSan
+# check and AddressSanitizer stay on.  A library-wide option, not a per-file
+# one, so that each model still builds as one unit (polardot_unity_model).
 set(POLARDOT_VERILATED_SAN_WAIVER "")
 if(POLARDOT_SANITIZE)
   set(POLARDOT_VERILATED_SAN_WAIVER -fno-sanitize=alignment)
 endif()
+
+# polardot_unity_model(TARGET PREFIX): the C++ Verilator wrote for PREFIX
+# (its classes, fast and slow, and its trace code) compiled as one
+# translation unit: CMake's unity build, one group a model, so that two
+# models never share one.  Each generated file includes Verilator's headers
+# again; as one unit a model builds about four times faster, and the build
+# of make test is mostly Verilated models.  Verilator's runtime
+# (verilated.cpp, ...) and the project's own sources stay as they are.  Off
+# where verilate() puts per-file flags on the generated sources (the bench
+# variants' OPT_ALL: a flag of one file must not be lost in a unit), and
+# with -DPOLARDOT_UNITY_MODELS=OFF.
+option(POLARDOT_UNITY_MODELS "Compile each Verilated model as one translation unit" ON)
+function(polardot_unity_model target prefix)
+  if(NOT POLARDOT_UNITY_MODELS)
+    return()
+  endif()
+  get_target_property(sources ${target} SOURCES)
+  set(vdir "${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/${target}.dir/${prefix}.dir/")
+  set(generated "")
+  foreach(source IN LISTS sources)
+    string(FIND "${source}" "${vdir}" at)
+    if(at EQUAL 0 AND source MATCHES "\\.cpp$")
+      get_source_file_property(flags "${source}" COMPILE_FLAGS)
+      if(flags)
+        return()  # per-file flags: leave this model as Verilator wrote it
+      endif()
+      list(APPEND generated "${source}")
+    endif()
+  endforeach()
+  if(NOT generated)
+    message(FATAL_ERROR "polardot_unity_model: no C++ of ${prefix} under ${vdir}")
+  endif()
+  set_source_files_properties(${generated} PROPERTIES UNITY_GROUP ${prefix})
+  set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+endfunction()
 
 # polardot_verilate_block(TARGET BLOCK A:C PREFIX [TRACE|TRACE_FST] [SYSTEMC]
 #                         [VERILATOR_ARGS ...] [OPT_* ...]): BLOCK at
@@ -146,8 +184,8 @@ function(polardot_verilate_block target block widths prefix)
     SOURCES ${sources}
     TOP_MODULE ${top}
     PREFIX ${prefix}
-    OPT_FAST ${POLARDOT_VERILATED_SAN_WAIVER} ${arg_OPT_ALL}
-    OPT_SLOW ${POLARDOT_VERILATED_SAN_WAIVER} ${arg_OPT_ALL}
+    OPT_FAST ${arg_OPT_ALL}
+    OPT_SLOW ${arg_OPT_ALL}
     OPT_GLOBAL ${arg_OPT_ALL}
     ${options}
     # --comp-limit-members: a root class of more than 64 members (the
@@ -155,6 +193,7 @@ function(polardot_verilate_block target block widths prefix)
     # anonymous structs, which the tests that read its registers reject
     # under -Wpedantic.  (4096 made Verilator 5.006 crash on polardot_cart.)
     VERILATOR_ARGS ${vargs} --timescale 1ns/1ns --comp-limit-members 256 ${gargs})
+  polardot_unity_model(${target} ${prefix})
 endfunction()
 
 # A library of Verilated models with Verilator's headers as system headers
@@ -165,6 +204,7 @@ function(polardot_model_library target)
   target_include_directories(${target} SYSTEM PUBLIC
       ${VERILATOR_ROOT}/include ${VERILATOR_ROOT}/include/vltstd)
   target_compile_definitions(${target} PUBLIC POLARDOT_TRACE=$<BOOL:${POLARDOT_TRACE}>)
+  target_compile_options(${target} PRIVATE ${POLARDOT_VERILATED_SAN_WAIVER})
   target_link_libraries(${target} PUBLIC Threads::Threads)
 endfunction()
 

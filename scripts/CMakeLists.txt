@@ -32,8 +32,10 @@ set_tests_properties(scripts.pytest PROPERTIES ENVIRONMENT POLARDOT_BUILD=${PROJ
 
 add_test(NAME fuzz.smoke_15s_per_target
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz.sh 15 ${PROJECT_BINARY_DIR}/fuzz)
-# COST: the longest tests start first, so that ctest -j packs them.
-set_tests_properties(fuzz.smoke_15s_per_target PROPERTIES TIMEOUT 600 COST 110)
+# Label "long" (make tidy, after make test in CI): it builds the fuzz
+# preset with clang and runs each target 15 s, about two minutes of a
+# 2-core run that make test's 15-minute budget has no room for.
+set_tests_properties(fuzz.smoke_15s_per_target PROPERTIES TIMEOUT 600 LABELS long)
 
 # Label "long": the longest test by far (634 s of a 2-core run), run by
 # `make tidy` after `make test` (.ci/run), not by `make test`.

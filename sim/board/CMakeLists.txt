@@ -53,11 +53,10 @@ foreach(board IN ITEMS icebreaker hx8k)
     TOP_MODULE polardot_board_pins
     PREFIX Vboard_${board}
     ${trace}
-    OPT_FAST ${POLARDOT_VERILATED_SAN_WAIVER}
-    OPT_SLOW ${POLARDOT_VERILATED_SAN_WAIVER}
     VERILATOR_ARGS -O3 --x-assign fast --timescale 1ns/1ns
         -GBOARD=${index} -GCLK_HZ=${hz} -GBAUD=${baud}
         "-GPROM_FILE=\"${PROJECT_SOURCE_DIR}/rtl/prom/polardot_cos_a12_c12.hex\"")
+  polardot_unity_model(polardot_board_models Vboard_${board})
   math(EXPR index "${index} + 1")
 endforeach()
 

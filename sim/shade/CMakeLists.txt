@@ -37,12 +37,11 @@ foreach(i RANGE ${last})
     TOP_MODULE polardot_shader
     PREFIX V${name}
     ${trace}
-    OPT_FAST ${POLARDOT_VERILATED_SAN_WAIVER}
-    OPT_SLOW ${POLARDOT_VERILATED_SAN_WAIVER}
     VERILATOR_ARGS -O3 --x-assign fast ${gargs}
         "-GPROM_FILE=\"${PROJECT_SOURCE_DIR}/rtl/${prom_table}\""
         "-GBUMP_FILE=\"${POLARDOT_SHADER_BUMP}\""
         "-GSPEC_FILE=\"${POLARDOT_SHADER_SPEC}\"")
+  polardot_unity_model(polardot_shader_models V${name})
   list(APPEND POLARDOT_SHADER_BUILDS ${name})
   set(POLARDOT_SHADER_BUILDS ${POLARDOT_SHADER_BUILDS} CACHE INTERNAL "")
 endforeach()

@@ -31,6 +31,7 @@ foreach(config "10;1;0" "10;4;1" "14;1;0" "14;4;1" "16;1;0" "16;4;1")
     PREFIX Vpolardot_mul_w${w}_c${chunks}_r${reg}
     ${unit_trace}
     VERILATOR_ARGS -O3 --x-assign fast -GA_W=${w} -GB_W=${w} -GCHUNKS=${chunks} -GREG=${reg})
+  polardot_unity_model(polardot_unit_models Vpolardot_mul_w${w}_c${chunks}_r${reg})
 endforeach()
 foreach(widths "12;12" "8;8" "10;14")
   list(GET widths 0 a)
@@ -43,6 +44,7 @@ foreach(widths "12;12" "8;8" "10;14")
     ${unit_trace}
     VERILATOR_ARGS -O3 --x-assign fast --timescale 1ns/1ns -GANGLE_W=${a} -GCOS_W=${c}
                    "-GPROM_FILE=\"${PROJECT_SOURCE_DIR}/rtl/prom/polardot_cos_a${a}_c${c}.hex\"")
+  polardot_unity_model(polardot_unit_models Vpolardot_cos_a${a}_c${c})
 endforeach()
 polardot_catch_test(test_units units SOURCES test_units.cpp LINKS polardot_unit_models polardot_harness
                     TIMEOUT 900)

@@ -39,12 +39,11 @@ if(NOT shade_cart_build)
     SOURCES ${shade_agree_files}
     TOP_MODULE polardot_shader
     PREFIX Vshader_agree_cart
-    OPT_FAST ${POLARDOT_VERILATED_SAN_WAIVER}
-    OPT_SLOW ${POLARDOT_VERILATED_SAN_WAIVER}
     VERILATOR_ARGS -O3 --x-assign fast -GUNIT=2
         "-GPROM_FILE=\"${PROJECT_SOURCE_DIR}/rtl/prom/polardot_cos_a12_c12.hex\""
         "-GBUMP_FILE=\"${POLARDOT_SHADER_BUMP}\""
         "-GSPEC_FILE=\"${POLARDOT_SHADER_SPEC}\"")
+  polardot_unity_model(polardot_shade_agree_models Vshader_agree_cart)
   list(APPEND shade_agree_links polardot_shade_agree_models)
 endif()
 polardot_catch_test(test_shader_icarus shade SOURCES test_shader_icarus.cpp

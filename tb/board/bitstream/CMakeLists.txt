@@ -8,10 +8,11 @@
 # board.bitstream_<board>, into build/board/<board>/ (where make bitstream
 # puts it too).
 #
-#   make test:        board.bitstream_hx8k, board.bitstream_icebreaker (the
-#                     builds), board.bitstream_sim_<board> (a few vectors),
-#                     board.bitstream_mutant_hx8k (a PROM1 bit flipped in
-#                     the .asc: the bench must catch it), board.bitstream_pytest
+#   make test:        board.bitstream_pytest (the scripts' parsers)
+#   make tidy:        label "long" (CI, after make test): board.bitstream_hx8k
+#                     (the build) and board.bitstream_sim_hx8k (a few
+#                     vectors), about 90 s of a 2-core run that make test's
+#                     15 minutes have no room for
 #   make board-check: label "board": board.bitstream_full_<board>, the corner
 #                     vectors and random ones, over 10^3 a board, 2 vvp each
 
@@ -69,9 +70,9 @@ endforeach()
 
 # A few vectors through each bitstream: PROM1's first eight words, the
 # first corners, random ones; on the HX8K RTS_N is raised for a while (the
-# board must hold TX).  make test runs the HX8K's (16 vectors); the
-# iCEBreaker's bitstream, built and simulated, is in make board-check with
-# the full runs (label board), to keep make test in its 15 minutes.
+# board must hold TX).  The long tests run the HX8K's (16 vectors; make
+# tidy, in CI); the iCEBreaker's bitstream, built and simulated, is in make
+# board-check with the full runs (label board).
 foreach(board IN ITEMS hx8k icebreaker)
   set(dir ${PROJECT_BINARY_DIR}/board/${board})
   add_test(NAME board.bitstream_sim_${board}
@@ -83,6 +84,7 @@ foreach(board IN ITEMS hx8k icebreaker)
 endforeach()
 set_tests_properties(board.bitstream_icebreaker board.bitstream_sim_icebreaker PROPERTIES
                      LABELS board)
+set_tests_properties(board.bitstream_hx8k board.bitstream_sim_hx8k PROPERTIES LABELS long)
 set(dir ${PROJECT_BINARY_DIR}/board/hx8k)
 # The bench can fail: bit 0 of PROM1's word 0 flipped in the .asc; the
 # script's exit status is 0 only when results then differ from the golden model.
