@@ -1,16 +1,29 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: Apache-2.0
-"""The bitstream of a board (make bitstream BOARD=icebreaker|hx8k).
+"""The bitstream of a board (make bitstream BOARD=icebreaker|hx8k|icebreaker-dvi).
 
 For a board of board/boards.json: icepll configures the PLL for clk_mhz
 (its achieved frequency is the design's CLK_HZ), Yosys synth_ice40 maps the
 top, nextpnr-ice40 places and routes it with the board's .pcf, icepack
 writes the .bin and icetime times the routed .asc again.  The run fails
 (exit 1) unless both nextpnr's and icetime's maximum frequency reach the
-PLL clock, and unless the UART divisor round(CLK_HZ / BAUD) is within 2 %.
+PLL clock, and, on a UART board, unless the UART divisor
+round(CLK_HZ / BAUD) is within 2 %.
+
+A board of kind "video" (icebreaker-dvi: rtl/polardot_video_board.v behind
+the DVI PMOD) has no UART: its top takes the tables of rtl/blocks.json's
+"video" section (--prom-dir DIR: from DIR instead of rtl/prom/) and the PLL
+divisors.  A board with dsp true is synthesized with -dsp but without
+ice40_dsp (which packs registers into SB_MAC16 and, in Yosys 0.23, leaves
+wires without a driver in the shader: docs/hardware.md): the products go
+to SB_MAC16 by width class, the widest first, as many as the device has
+(scripts/shader_cost.py's choose_dsp_classes), the rest to LUTs; and the
+routed .asc is timed again by scripts/dsp_timing.py, whose DSP-timed
+figure (icetime with the paths through the SB_MAC16s) must reach the PLL
+clock too.
 
   board/bitstream.py BOARD [--out DIR] [--clk-mhz F] [--dsp | --no-dsp]
-                     [--seed N] [--boards FILE]
+                     [--seed N] [--boards FILE] [--prom-dir DIR]
   board/bitstream.py BOARD --sweep [--from MHZ] [--to MHZ] [--step MHZ]
                      [--no-skip] [--write]
   board/bitstream.py BOARD --table [--out DIR]
@@ -19,11 +32,12 @@ The summary (JSON) goes to standard output, the log of each step to
 standard error.  Outputs in DIR (default build/board/BOARD/):
 polardot_BOARD.json (Yosys netlist), .asc, .bin, .summary.json and the
 tools' logs (.yosys.log, .stat.txt, .nextpnr.log, .report.json,
-.icetime.txt, .icepll.txt).
+.icetime.txt, .icepll.txt; with dsp, .mul.ys and .mul.il, the inventory of
+the products, and .dsp_timing.json with dsp_timing.py's reports).
 
---sweep builds at each PLL clock from --from down to --to (MHz) in steps of
---step, each one a multiple of the baud rate so that the UART divisor is
-exact (default 80 down to 18 in 3 MHz steps: 78, 75, ...), and reports the
+--sweep (UART boards: a video board's clock is its pixel clock) builds at
+each PLL clock from --from down to --to (MHz) in steps of --step, each one
+a multiple of the baud rate so that the UART divisor is exact (default 80 down to 18 in 3 MHz steps: 78, 75, ...), and reports the
 fastest that meets both timing reports; each point in DIR/sweep/<MHz>/.
 Points above 1.15 times the Fmax (the lower of nextpnr's and icetime's) of
 the first point tried are skipped unless --no-skip.  --write puts the
@@ -48,20 +62,39 @@ PROM = os.path.join(ROOT, "rtl", "prom", "polardot_cos_a12_c12.hex")
 REF_MHZ = 12.0  # the oscillator of both boards
 BAUD_TOLERANCE = 0.02  # largest relative error of the UART bit time
 TOOLS = ("yosys", "nextpnr-ice40", "icepack", "icetime", "icepll")
+DEVICE_DSP = {"up5k": 8}  # SB_MAC16 of each device (scripts/fairness.py's DEVICES)
+DSP_TIMING = os.path.join(ROOT, "scripts", "dsp_timing.py")
 
 sys.path.insert(0, os.path.join(ROOT, "scripts"))
 import blocks  # noqa: E402  (scripts/blocks.py: rtl/blocks.json, the one list of the RTL)
 
 
-def board_rtl():
-    """The RTL every board top needs, from the manifest: the files of the
-    AXI4-Stream wrapper's block (axis_fig2) and the fileset board, each once
-    (as sim/board/CMakeLists.txt builds the tops in Verilator)."""
+def board_rtl(filesets=None):
+    """The RTL a board top needs, from the manifest, each file once: by
+    default (the UART boards) the files of the AXI4-Stream wrapper's block
+    (axis_fig2) and the fileset board (as sim/board/CMakeLists.txt builds
+    the tops in Verilator); else the files of the given filesets."""
     m = blocks.load()
-    files = blocks.sources(m, "axis_fig2")
-    files += [os.path.join(blocks.RTL, f) for f in blocks.fileset(m, "board")
-              if os.path.join(blocks.RTL, f) not in files]
+    files = blocks.sources(m, "axis_fig2") if filesets is None else []
+    for name in (["board"] if filesets is None else filesets):
+        files += [os.path.join(blocks.RTL, f) for f in blocks.fileset(m, name)
+                  if os.path.join(blocks.RTL, f) not in files]
     return files
+
+
+def video_tables(prom_dir=None):
+    """The video board's tables (rtl/blocks.json, "video"): {parameter:
+    absolute path}, from prom_dir instead of rtl/prom/ if given."""
+    m = blocks.load()
+    tables = {}
+    for name, rel in m["video"]["tables"].items():
+        tables[name] = (os.path.join(os.path.abspath(prom_dir), os.path.basename(rel)) if prom_dir
+                        else os.path.join(blocks.RTL, rel))
+    return tables
+
+
+def is_video(cfg):
+    return cfg.get("kind") == "video"
 
 
 class ToolError(Exception):
@@ -87,7 +120,8 @@ def board_config(name, path=BOARDS):
     cfg = dict(boards[name])
     cfg["name"] = name
     cfg["pcf"] = os.path.join(ROOT, cfg["pcf"])
-    cfg["files"] = [os.path.join(ROOT, f) for f in cfg["files"]] + board_rtl()
+    cfg["files"] = [os.path.join(ROOT, f) for f in cfg["files"]] + board_rtl(cfg.get("filesets"))
+    cfg["tables"] = video_tables() if is_video(cfg) else {"PROM_FILE": PROM}
     return cfg
 
 
@@ -186,21 +220,49 @@ def baud_divisor(clk_hz, baud):
 
 # ---------------------------------------------------------------- Yosys
 
-def yosys_script(cfg, pll, clk_hz, out_json, stat):
-    params = [("CLK_HZ", str(clk_hz)), ("BAUD", str(cfg["baud"])), ("DESIGN", str(cfg["design"])),
-              ("PROM_FILE", '"%s"' % PROM), ("PLL_DIVR", str(pll["divr"])),
-              ("PLL_DIVF", str(pll["divf"])), ("PLL_DIVQ", str(pll["divq"])),
-              ("PLL_FILTER_RANGE", str(pll["filter_range"]))]
-    chparam = " ".join("-set %s %s" % p for p in params)
+def yosys_params(cfg, pll, clk_hz):
+    """The top's parameters: a UART board's clock, baud rate, block and
+    PROM1 table, or a video board's tables; the PLL divisors."""
+    if is_video(cfg):
+        params = [(k, '"%s"' % v) for k, v in sorted(cfg["tables"].items())]
+    else:
+        params = [("CLK_HZ", str(clk_hz)), ("BAUD", str(cfg["baud"])), ("DESIGN", str(cfg["design"])),
+                  ("PROM_FILE", '"%s"' % cfg["tables"]["PROM_FILE"])]
+    return params + [("PLL_DIVR", str(pll["divr"])), ("PLL_DIVF", str(pll["divf"])),
+                     ("PLL_DIVQ", str(pll["divq"])), ("PLL_FILTER_RANGE", str(pll["filter_range"]))]
+
+
+def yosys_script(cfg, pll, clk_hz, out_json, stat, coarse=None, selection=None):
+    """The synthesis: synth_ice40 (-dsp on a dsp board) in one go; or, with
+    coarse (synth_ice40's coarse commands without ice40_dsp), the coarse
+    step run by hand with only the products of selection mapped to SB_MAC16
+    (none when selection is empty)."""
+    chparam = " ".join("-set %s %s" % p for p in yosys_params(cfg, pll, clk_hz))
     dsp = " -dsp" if cfg.get("dsp") else ""
-    return "\n".join([
-        "read_verilog -defer " + " ".join(cfg["files"]),
-        "chparam %s %s" % (chparam, cfg["top"]),
-        "synth_ice40%s -top %s" % (dsp, cfg["top"]),
-        "check -assert",
-        "tee -q -o %s stat" % stat,
-        "write_json " + out_json,
-    ])
+    head = ["read_verilog -defer " + " ".join(cfg["files"]),
+            "chparam %s %s" % (chparam, cfg["top"])]
+    tail = ["check -assert", "tee -q -o %s stat" % stat, "write_json " + out_json]
+    if coarse is None:
+        return "\n".join(head + ["synth_ice40%s -top %s" % (dsp, cfg["top"])] + tail)
+    steps = []
+    for c in coarse:
+        if c.startswith("techmap -map +/mul2dsp.v"):
+            if selection:
+                steps.append(c + " " + selection)
+            continue
+        steps.append(c)
+    return "\n".join(head + ["synth_ice40 -dsp -top %s -run begin:coarse" % cfg["top"]] + steps +
+                     ["check -assert", "synth_ice40 -dsp -top %s -run map_ram:" % cfg["top"]] + tail)
+
+
+def inventory_script(cfg, pll, clk_hz, coarse, il):
+    """Yosys up to the DSP mapping's wreduce: the $mul cells into il."""
+    chparam = " ".join("-set %s %s" % p for p in yosys_params(cfg, pll, clk_hz))
+    cut = coarse.index("wreduce t:$mul") + 1
+    return "\n".join(["read_verilog -defer " + " ".join(cfg["files"]),
+                      "chparam %s %s" % (chparam, cfg["top"]),
+                      "synth_ice40 -dsp -top %s -run begin:coarse" % cfg["top"]] + coarse[:cut] +
+                     ["tee -q -o %s dump t:$mul" % il])
 
 
 def parse_yosys_stat(text):
@@ -305,23 +367,43 @@ def icetime(cfg, mhz, asc, reportfile):
     return parse_icetime(text)
 
 
+def dsp_timing(cfg, p):
+    """scripts/dsp_timing.py on the routed .asc: icetime as mapped and with
+    the SB_MAC16s given their multiplier model (nextpnr and plain icetime
+    time no path through a combinational SB_MAC16).  Its report, also into
+    .dsp_timing.json; {} when it failed."""
+    status, text = run([sys.executable, DSP_TIMING, p["asc"], "--device", cfg["device"],
+                        "--package", cfg["package"]], None, check=False)
+    try:
+        doc = json.loads(text[text.index("{"):]) if status == 0 else {}
+    except ValueError:
+        doc = {}
+    with open(p["dsp_timing.json"], "w", encoding="utf-8") as f:
+        json.dump(doc, f, indent=1)
+        f.write("\n")
+    return doc
+
+
 # ---------------------------------------------------------------- one build
 
 def paths(out, board):
     base = os.path.join(out, "polardot_" + board)
     names = ("json", "asc", "bin", "summary.json", "yosys.log", "stat.txt", "nextpnr.log",
-             "report.json", "icetime.txt", "icepll.txt", "ys")
+             "report.json", "icetime.txt", "icepll.txt", "ys", "mul.ys", "mul.il", "mul.log",
+             "dsp_timing.json")
     return {n: base + "." + n for n in names}
 
 
 def check_inputs(cfg):
-    missing = [f for f in cfg["files"] + [cfg["pcf"], PROM] if not os.path.isfile(f)]
+    missing = [f for f in cfg["files"] + [cfg["pcf"]] + sorted(cfg["tables"].values())
+               if not os.path.isfile(f)]
     if missing:
         raise ToolError("missing: " + ", ".join(os.path.relpath(f, ROOT) for f in missing))
 
 
-def timing_verdict(mhz, pnr, itime):
-    """Problems, if any, with the two timing reports against the PLL clock."""
+def timing_verdict(mhz, pnr, itime, dsp=None):
+    """Problems, if any, with the two timing reports against the PLL clock
+    (and, given dsp, scripts/dsp_timing.py's report: its DSP-timed figure)."""
     problems = []
     clk = pll_clock(pnr["clocks"], mhz)
     if clk is None:
@@ -338,23 +420,59 @@ def timing_verdict(mhz, pnr, itime):
         problems.append("icetime did not run")
     elif itime["fmax_mhz"] < mhz:
         problems.append("icetime Fmax %.2f MHz < PLL clock %g MHz" % (itime["fmax_mhz"], mhz))
+    if dsp is not None:
+        timed = dsp.get("dsp_timed") or {}
+        if timed.get("fmax_mhz") is None:
+            problems.append("scripts/dsp_timing.py gave no DSP-timed figure")
+        elif timed["fmax_mhz"] < mhz:
+            problems.append("icetime DSP-timed Fmax %.2f MHz < PLL clock %g MHz" % (timed["fmax_mhz"], mhz))
+        if dsp.get("untimed"):
+            problems.append("icetime has no timing data for the SB_MAC16 models %s"
+                            % ", ".join(sorted(set(dsp["untimed"]))))
     return problems
 
 
 def new_summary(cfg, pll, seed):
+    """The summary's fixed part; a video board has no UART (baud,
+    clks_per_bit, baud_error and design null)."""
     clk_hz = int(round(pll["exact_mhz"] * 1e6))
-    div, err = baud_divisor(clk_hz, cfg["baud"])
-    return {"tool": "board/bitstream.py", "board": cfg["name"], "device": cfg["device"],
-            "package": cfg["package"], "top": cfg["top"], "design": cfg["design"],
-            "dsp": bool(cfg.get("dsp")), "seed": seed, "pll": pll, "clk_hz": clk_hz,
-            "baud": cfg["baud"], "clks_per_bit": div, "baud_error": err,
-            "prom_file": PROM, "pcf": cfg["pcf"], "files": {}, "problems": []}
+    div, err = baud_divisor(clk_hz, cfg["baud"]) if "baud" in cfg else (None, None)
+    return {"tool": "board/bitstream.py", "board": cfg["name"], "kind": cfg.get("kind", "uart"),
+            "device": cfg["device"], "package": cfg["package"], "top": cfg["top"],
+            "design": cfg.get("design"), "dsp": bool(cfg.get("dsp")), "seed": seed, "pll": pll,
+            "clk_hz": clk_hz, "baud": cfg.get("baud"), "clks_per_bit": div, "baud_error": err,
+            "prom_file": cfg["tables"]["PROM_FILE"], "tables": cfg["tables"], "pcf": cfg["pcf"],
+            "files": {}, "problems": []}
+
+
+def dsp_selection(cfg, summary, p):
+    """A dsp board's products: the $mul cells after the coarse step's
+    wreduce (Yosys up to there), by width class; the widest classes the
+    device's SB_MAC16s hold (shader_cost.choose_dsp_classes).  Returns
+    (coarse commands without ice40_dsp, the selection of those classes)."""
+    import shader_cost  # scripts/shader_cost.py: the shader's own DSP fit
+    _, help_text = run(["yosys", "-p", "help synth_ice40"], None)
+    coarse = shader_cost.coarse_without_dsp_packing(help_text)
+    with open(p["mul.ys"], "w", encoding="utf-8") as f:
+        f.write(inventory_script(cfg, summary["pll"], summary["clk_hz"], coarse, p["mul.il"]) + "\n")
+    run(["yosys", "-q", "-l", p["mul.log"], "-s", p["mul.ys"]], None)
+    with open(p["mul.il"], encoding="utf-8") as f:
+        classes = shader_cost.mul_classes(shader_cost.parse_mul_dump(f.read()))
+    chosen = shader_cost.choose_dsp_classes(classes, DEVICE_DSP.get(cfg["device"], 0))
+    summary["dsp_products"] = {
+        "classes": [{"a_w": a, "b_w": b, "count": n, "sb_mac16_each": each} for a, b, n, each in classes],
+        "to_sb_mac16": [{"a_w": a, "b_w": b} for a, b in chosen]}
+    return coarse, shader_cost.selection_for(chosen) if chosen else ""
 
 
 def synthesize(cfg, summary, p):
     """Yosys; the cell counts into the summary."""
+    coarse = selection = None
+    if cfg.get("dsp"):
+        coarse, selection = dsp_selection(cfg, summary, p)
     with open(p["ys"], "w", encoding="utf-8") as f:
-        f.write(yosys_script(cfg, summary["pll"], summary["clk_hz"], p["json"], p["stat.txt"]) + "\n")
+        f.write(yosys_script(cfg, summary["pll"], summary["clk_hz"], p["json"], p["stat.txt"],
+                             coarse, selection) + "\n")
     run(["yosys", "-q", "-l", p["yosys.log"], "-s", p["ys"]], None)
     with open(p["stat.txt"], encoding="utf-8") as f:
         summary["resources"] = {"yosys": yosys_resources(parse_yosys_stat(f.read()))}
@@ -371,12 +489,15 @@ def place_route_time(cfg, summary, p, seed):
                          "nextpnr": {"fmax_mhz": clk["fmax_mhz"] if clk else None,
                                      "clocks": pnr["clocks"], "exit": pnr["exit"]},
                          "icetime": None}
-    itime = None
+    itime = dsp = None
     if pnr["routed"]:
         run(["icepack", p["asc"], p["bin"]], None)
         itime = icetime(cfg, mhz, p["asc"], p["icetime.txt"])
         summary["timing"]["icetime"] = itime
-    summary["problems"] += timing_verdict(mhz, pnr, itime)
+        if cfg.get("dsp"):
+            dsp = dsp_timing(cfg, p)
+            summary["timing"]["icetime_dsp"] = dsp
+    summary["problems"] += timing_verdict(mhz, pnr, itime, dsp if cfg.get("dsp") else None)
 
 
 def build(cfg, out, clk_mhz, seed=1):
@@ -388,7 +509,7 @@ def build(cfg, out, clk_mhz, seed=1):
         if os.path.exists(stale):
             os.remove(stale)
     summary = new_summary(cfg, icepll(clk_mhz, cfg["pll"] == "pad", p["icepll.txt"]), seed)
-    if summary["baud_error"] > BAUD_TOLERANCE:
+    if summary["baud_error"] is not None and summary["baud_error"] > BAUD_TOLERANCE:
         summary["problems"].append("UART divisor %d at %d Hz: bit time off by %.2f %% (> 2 %%)" % (
             summary["clks_per_bit"], summary["clk_hz"], 100 * summary["baud_error"]))
     else:
@@ -411,8 +532,11 @@ def save(summary, out):
 def describe(s):
     t = s.get("timing") or {}
     itime = (t.get("icetime") or {}).get("fmax_mhz")
-    return "%s at %.3f MHz: nextpnr %s MHz, icetime %s MHz: %s" % (
-        s["board"], s["pll"]["exact_mhz"], (t.get("nextpnr") or {}).get("fmax_mhz"), itime,
+    timed = ""
+    if "icetime_dsp" in t:
+        timed = ", DSP-timed %s MHz" % (((t["icetime_dsp"] or {}).get("dsp_timed") or {}).get("fmax_mhz"))
+    return "%s at %.3f MHz: nextpnr %s MHz, icetime %s MHz%s: %s" % (
+        s["board"], s["pll"]["exact_mhz"], (t.get("nextpnr") or {}).get("fmax_mhz"), itime, timed,
         "meets timing" if s["passed"] else "; ".join(s["problems"]))
 
 
@@ -436,13 +560,20 @@ def resource_table(s):
                 s["pll"]["exact_mhz"], s["pll"]["primitive"], s["pll"]["divr"], s["pll"]["divf"],
                 s["pll"]["divq"], s["pll"]["filter_range"])),
             ("UART", "%d baud, %d clocks a bit (%.2f %% off)" % (s["baud"], s["clks_per_bit"],
-                                                                100 * s["baud_error"])),
+                                                                100 * s["baud_error"])
+             if s.get("baud") else "none (a video board)"),
             ("Fmax, nextpnr-ice40", "%s MHz" % t["nextpnr"]["fmax_mhz"]),
             ("Fmax, icetime", "%s MHz (%s ns, %s logic levels)" % (
                 (t["icetime"] or {}).get("fmax_mhz"), (t["icetime"] or {}).get("path_ns"),
                 (t["icetime"] or {}).get("logic_levels")))]
-    lines = ["| %s (%s-%s, design %d%s) | |" % (s["board"], s["device"], s["package"], s["design"],
-                                                ", -dsp" if s["dsp"] else ""), "|---|---|"]
+    if "icetime_dsp" in t:
+        timed = (t["icetime_dsp"] or {}).get("dsp_timed") or {}
+        rows.append(("Fmax, icetime DSP-timed (scripts/dsp_timing.py)", "%s MHz (%s ns%s)" % (
+            timed.get("fmax_mhz"), timed.get("path_ns"),
+            ", through an SB_MAC16" if timed.get("through_mac16") else "")))
+    what = "design %d" % s["design"] if s.get("design") is not None else s.get("kind", "video")
+    lines = ["| %s (%s-%s, %s%s) | |" % (s["board"], s["device"], s["package"], what,
+                                         ", -dsp" if s["dsp"] else ""), "|---|---|"]
     return "\n".join(lines + ["| %s | %s |" % r for r in rows])
 
 
@@ -506,6 +637,7 @@ def parse_args(argv):
     ap.add_argument("--no-dsp", dest="dsp", action="store_false", help="multipliers in LUTs")
     ap.add_argument("--seed", type=int, default=1, help="nextpnr placement seed (default 1)")
     ap.add_argument("--boards", default=BOARDS, help="the boards file (default board/boards.json)")
+    ap.add_argument("--prom-dir", help="a video board's tables from DIR instead of rtl/prom/")
     ap.add_argument("--sweep", action="store_true", help="find the fastest PLL clock that meets timing")
     ap.add_argument("--from", dest="from_mhz", type=float, default=80.0)
     ap.add_argument("--to", dest="to_mhz", type=float, default=18.0)
@@ -526,6 +658,8 @@ def main(argv=None):
         return 2
     if args.dsp is not None:
         cfg["dsp"] = args.dsp
+    if args.prom_dir and is_video(cfg):
+        cfg["tables"] = video_tables(args.prom_dir)
     out = os.path.abspath(args.out or os.path.join(ROOT, "build", "board", args.board))
     if args.table:
         try:
@@ -535,6 +669,9 @@ def main(argv=None):
         except (OSError, KeyError, ValueError) as e:
             log("no build summary in %s: %s" % (out, e))
             return 2
+    if args.sweep and "baud" not in cfg:
+        log("%s: --sweep is for a UART board; a video board runs at its pixel clock (clk_mhz)" % cfg["name"])
+        return 2
     try:
         if args.sweep:
             res = sweep(cfg, out, sweep_points(args.from_mhz, args.to_mhz, args.step_mhz, cfg["baud"]),

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
-# Program a board with its bitstream (make prog BOARD=icebreaker|hx8k):
+# Program a board with its bitstream (make prog BOARD=icebreaker|hx8k|icebreaker-dvi):
 # iceprog (Debian's fpga-icestorm) writes build/board/BOARD/polardot_BOARD.bin,
 # made by board/bitstream.py (make bitstream), into the board's SPI flash
 # through its FT2232H (interface A on both boards), or with --sram straight
@@ -15,8 +15,8 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 board="${1:-}"
 case "$board" in
-  icebreaker|hx8k) shift ;;
-  *) echo "prog.sh: usage: board/prog.sh icebreaker|hx8k [--sram] [--bin FILE] [-- iceprog options]" >&2; exit 2 ;;
+  icebreaker|hx8k|icebreaker-dvi) shift ;;
+  *) echo "prog.sh: usage: board/prog.sh icebreaker|hx8k|icebreaker-dvi [--sram] [--bin FILE] [-- iceprog options]" >&2; exit 2 ;;
 esac
 bin="$root/build/board/$board/polardot_$board.bin"
 opts=()
@@ -37,7 +37,8 @@ if [ -f "$summary" ]; then
 s = json.load(open(sys.argv[1]))
 if not s.get("passed"):
     sys.exit("prog.sh: %s did not meet timing: %s" % (sys.argv[1], "; ".join(s.get("problems", []))))
-print("prog.sh: %s, PLL %.3f MHz, UART %d baud" % (s["board"], s["pll"]["exact_mhz"], s["baud"]))' "$summary"
+print("prog.sh: %s, PLL %.3f MHz, %s" % (s["board"], s["pll"]["exact_mhz"],
+      "UART %d baud" % s["baud"] if s.get("baud") else "no UART"))' "$summary"
 fi
 echo "prog.sh: iceprog ${opts[*]} $bin" >&2
 exec iceprog "${opts[@]}" "$bin"

@@ -239,6 +239,9 @@ function(polardot_manifest_header path)
   _polardot_json_list(shader filesets shader)
   list(TRANSFORM shader PREPEND ${PROJECT_SOURCE_DIR}/rtl/)
   list(JOIN shader " " shader)
+  _polardot_json_list(video filesets video)
+  list(TRANSFORM video PREPEND ${PROJECT_SOURCE_DIR}/rtl/)
+  list(JOIN video " " video)
   _polardot_json_list(sets width_sets)
   list(TRANSFORM sets PREPEND "\"")
   list(TRANSFORM sets APPEND "\"")
@@ -270,6 +273,10 @@ inline constexpr const char* kBoardFiles = "@board@";
 
 // The shader's RTL files (the manifest's fileset "shader"), in reading order.
 inline constexpr const char* kShaderFiles = "@shader@";
+
+// The video board's core's RTL files (the manifest's fileset "video": the
+// shader's, then the beam's, the scene's, the dither's and the CRC's).
+inline constexpr const char* kVideoFiles = "@video@";
 
 // The ANGLE_W:COS_W sets with a committed PROM1 table.
 inline constexpr const char* kWidthSets[] = {@sets@};

@@ -4,9 +4,10 @@
 # PROM1's table (include/polardot/prom_locate.hpp), and the shader's table
 # files written through the output layer (src/shader_hex.cpp: declared in
 # golden's shader.hpp, here because polardot_golden does not link this
-# library).  The version is compiled into tool_cli.cpp alone, from project(VERSION).
+# library), and the video board's likewise (src/video_hex.cpp, video.hpp).
+# The version is compiled into tool_cli.cpp alone, from project(VERSION).
 add_library(polardot_common STATIC src/output_file.cpp src/tool_cli.cpp src/prom_locate.cpp
-            src/shader_hex.cpp)
+            src/shader_hex.cpp src/video_hex.cpp)
 target_include_directories(polardot_common PUBLIC
                            $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(polardot_common PUBLIC polardot_golden CLI11::CLI11

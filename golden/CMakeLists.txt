@@ -2,7 +2,9 @@
 # The bit-exact models of docs/formats.md: the cosine table, eq. (7), the
 # other formulas of the cost study, the double-precision reference, the
 # accuracy sweeps, the cycle models of the blocks' registers, and the shader's
-# model (shader.cpp; its hex writers are polardot_common's, common/src/shader_hex.cpp).
+# model (shader.cpp; its hex writers are polardot_common's, common/src/shader_hex.cpp),
+# and the video board's (video.cpp: the shader racing the beam; its hex
+# writers common/src/video_hex.cpp).
 add_library(polardot_golden STATIC
     src/widths.cpp
     src/cos_table.cpp
@@ -15,7 +17,8 @@ add_library(polardot_golden STATIC
     src/formulas.cpp
     src/study_cycle_model.cpp
     src/shader.cpp
-    src/shader_cycle_model.cpp)
+    src/shader_cycle_model.cpp
+    src/video.cpp)
 # (BUILD_INTERFACE: the installed include dir is cmake/PolardotInstall.cmake's.)
 target_include_directories(polardot_golden PUBLIC
                            $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

@@ -18,16 +18,20 @@ target_link_libraries(polardot_render PUBLIC polardot_scene polardot_harness pol
 add_executable(polardot-render polardot_render.cpp)
 target_link_libraries(polardot-render PRIVATE polardot_render CLI11::CLI11 polardot_warnings)
 
-add_library(polardot_shade STATIC src/shade.cpp src/window.cpp)
-target_link_libraries(polardot_shade PUBLIC polardot_scene polardot_shade_sim
-                      PRIVATE polardot_warnings)
+# The SDL2 window (polardot-shade --window, polardot-video-sim --window).
+add_library(polardot_window STATIC src/window.cpp)
+target_include_directories(polardot_window PUBLIC include)
+target_link_libraries(polardot_window PUBLIC polardot_scene PRIVATE polardot_warnings)
 if(SDL2_FOUND)
-  target_compile_definitions(polardot_shade PRIVATE POLARDOT_HAVE_SDL2=1)
-  target_link_libraries(polardot_shade PRIVATE SDL2::SDL2)
+  target_compile_definitions(polardot_window PRIVATE POLARDOT_HAVE_SDL2=1)
+  target_link_libraries(polardot_window PRIVATE SDL2::SDL2)
 else()
-  message(STATUS "SDL2 not found: polardot-shade --window is not built (Debian: libsdl2-dev)")
-  target_compile_definitions(polardot_shade PRIVATE POLARDOT_HAVE_SDL2=0)
+  message(STATUS "SDL2 not found: the tools' --window is not built (Debian: libsdl2-dev)")
+  target_compile_definitions(polardot_window PRIVATE POLARDOT_HAVE_SDL2=0)
 endif()
+add_library(polardot_shade STATIC src/shade.cpp)
+target_link_libraries(polardot_shade PUBLIC polardot_scene polardot_window polardot_shade_sim
+                      PRIVATE polardot_warnings)
 add_executable(polardot-shade polardot_shade.cpp)
 target_link_libraries(polardot-shade PRIVATE polardot_shade CLI11::CLI11 polardot_warnings)
 install(TARGETS polardot-render polardot-shade RUNTIME DESTINATION bin)

@@ -135,6 +135,40 @@ for width in 1 8 64; do
        --top-module polardot_ram -GWIDTH=$width -GADDR_W=4
 done
 lint "polardot_check_file" "$rtl/polardot_check_file.v" --top-module polardot_check_file -GFILE="\"/x\""
+# The video board (docs/formats.md, "The video board"): its core at the
+# defaults and at the edges of its own ranges, its units alone, and the
+# iCEBreaker DVI top with the simulation models of the PLL and the I/O cell
+# (sim/board/).
+mapfile -t video_files < <(blocks fileset video)
+video_tables=()
+while IFS='=' read -r name path; do
+  video_tables+=(-G"$name"="\"$path\"")
+done < <(python3 -c 'import json, os, sys
+m = json.load(open(sys.argv[1]))
+for k, v in m["video"]["tables"].items():
+    print("%s=%s" % (k, os.path.join(os.path.dirname(sys.argv[1]), v)))' "$rtl/blocks.json")
+lint "polardot_video_board" "${video_files[@]}" --top-module polardot_video_board "${video_tables[@]}"
+lint "polardot_video_board STEP=-4095 FIFO_LOG2=6 small raster" "${video_files[@]}" \
+     --top-module polardot_video_board "${video_tables[@]}" -GALPHA_L=4095 -GBETA_L0=0 -GSTEP=-4095 \
+     -GFIFO_LOG2=6 -GH_ACTIVE=8 -GH_FRONT=0 -GH_SYNC=1 -GH_BACK=0 -GV_ACTIVE=4 -GV_FRONT=0 \
+     -GV_SYNC=1 -GV_BACK=0 -GCX=0 -GCY=3 -GR=256
+lint "polardot_video_board STEP=4095 FIFO_LOG2=8" "${video_files[@]}" \
+     --top-module polardot_video_board "${video_tables[@]}" -GSTEP=4095 -GFIFO_LOG2=8
+for config in "" "-GH_ACTIVE=1 -GH_FRONT=0 -GH_SYNC=1 -GH_BACK=0 -GV_ACTIVE=1 -GV_FRONT=0 -GV_SYNC=1 -GV_BACK=0" \
+              "-GH_ACTIVE=4093 -GH_FRONT=1 -GH_SYNC=1 -GH_BACK=1 -GHSYNC_POL=1 -GVSYNC_POL=1"; do
+  # shellcheck disable=SC2086  # $config is several options
+  lint "polardot_video_timing $config" "$rtl/polardot_check_range.v" "$rtl/polardot_video_timing.v" \
+       --top-module polardot_video_timing $config
+done
+lint "polardot_sphere_src H_ACTIVE=4095 V_ACTIVE=4095 CX=4095 CY=4095 R=1" "$rtl/polardot_check_range.v" \
+     "$rtl/polardot_check_file.v" "$rtl/polardot_ram.v" "$rtl/polardot_sphere_src.v" \
+     --top-module polardot_sphere_src -GH_ACTIVE=4095 -GV_ACTIVE=4095 -GCX=4095 -GCY=4095 -GR=1 \
+     -GLINE_FILE="\"/x/line.hex\"" -GASIN_FILE="\"/x/asin.hex\""
+lint "polardot_dither4" "$rtl/polardot_dither4.v" --top-module polardot_dither4
+lint "polardot_crc32" "$rtl/polardot_crc32.v" --top-module polardot_crc32
+lint "polardot_icebreaker_dvi (board/icebreaker-dvi)" "${video_files[@]}" "$rtl/polardot_por.v" \
+     "$root/board/icebreaker-dvi/polardot_icebreaker_dvi.v" "$root/sim/board/SB_PLL40_PAD.v" \
+     "$root/sim/board/SB_IO.v" --top-module polardot_icebreaker_dvi "${video_tables[@]}"
 lint "polardot_rom" "$rtl/polardot_check.v" "$rtl/polardot_rom.v" --top-module polardot_rom \
      -GMEM_FILE="\"$(blocks prom 12:12)\""
 lint "polardot_check" "$rtl/polardot_check.v" --top-module polardot_check

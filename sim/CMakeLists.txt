@@ -8,6 +8,7 @@
 #   verify/   polardot-verify, the exhaustive sweep              polardot_verify
 #   systemc/  polardot-sim-sc and the TLM-2.0 targets
 #   shade/    the shader Verilated and its driver                polardot_shade_sim
+#   video/    the video board's core Verilated, its beam checks  polardot_video_sim
 # Headers are included by room: "harness/stream.hpp".
 
 # polardot_sim_library(NAME SOURCES... LINKS targets...)
@@ -37,6 +38,7 @@ if(TARGET polardot_vmodels)
   add_subdirectory(systemc)
   add_subdirectory(board)
   add_subdirectory(shade)
+  add_subdirectory(video)
 endif()
 
 # Everything of sim/ for the tests (tb/).

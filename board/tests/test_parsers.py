@@ -127,7 +127,7 @@ def test_boards_file_names_existing_pins_files():
 
 
 def test_pcf_files_are_plain_set_io():
-    for name in ("icebreaker", "hx8k"):
+    for name in ("icebreaker", "hx8k", "icebreaker-dvi"):
         with open(bitstream.board_config(name)["pcf"], encoding="utf-8") as f:
             for line in f:
                 line = line.split("#")[0].split()
@@ -150,3 +150,52 @@ def test_resource_table():
     assert "| LUT4 (SB_LUT4) | 1956 |" in table
     assert "| DSP (SB_MAC16) | - (none on the device) |" in table
     assert any(r.startswith("| Fmax, icetime | 65.73 MHz") for r in table)
+
+
+def test_video_board_config():
+    """icebreaker-dvi: a video board, its top first, the video fileset's
+    files and the tables of rtl/blocks.json's video section."""
+    cfg = bitstream.board_config("icebreaker-dvi")
+    assert bitstream.is_video(cfg) and cfg["dsp"] and cfg["device"] == "up5k"
+    assert os.path.isfile(cfg["pcf"])
+    assert cfg["files"][0].endswith(cfg["top"] + ".v")
+    names = [os.path.basename(f) for f in cfg["files"]]
+    assert "polardot_video_board.v" in names and "polardot_por.v" in names
+    assert len(names) == len(set(names))
+    assert sorted(cfg["tables"]) == ["ASIN_FILE", "BUMP_FILE", "LINE_FILE", "PROM_FILE", "SPEC_FILE"]
+    assert all(os.path.isabs(p) for p in cfg["tables"].values())
+    moved = bitstream.video_tables("/tmp/tables")
+    assert moved["LINE_FILE"] == "/tmp/tables/polardot_video_line_r200.hex"
+    summary = bitstream.new_summary(cfg, {"exact_mhz": 25.125}, 1)
+    assert summary["baud"] is None and summary["baud_error"] is None and summary["design"] is None
+
+
+def test_video_board_yosys_script_maps_only_the_selection_to_dsps():
+    cfg = bitstream.board_config("icebreaker-dvi")
+    pll = {"divr": 0, "divf": 66, "divq": 5, "filter_range": 1}
+    coarse = ["wreduce t:$mul", "techmap -map +/mul2dsp.v -map +/ice40/dsp_map.v -D DSP_NAME=$__MUL16X16",
+              "alumacc"]
+    script = bitstream.yosys_script(cfg, pll, 25125000, "o.json", "o.stat", coarse, "t:$mul r:A_WIDTH=8 %i")
+    lines = script.splitlines()
+    assert "synth_ice40 -dsp -top polardot_icebreaker_dvi -run begin:coarse" in lines
+    assert any(ln.startswith("techmap -map +/mul2dsp.v") and ln.endswith("t:$mul r:A_WIDTH=8 %i")
+               for ln in lines)
+    assert not any("ice40_dsp" in ln for ln in lines)
+    assert "-set LINE_FILE" in script and "-set PLL_DIVF 66" in script and "CLK_HZ" not in script
+    # No selection: no product goes to a DSP.
+    bare = bitstream.yosys_script(cfg, pll, 25125000, "o.json", "o.stat", coarse, "")
+    assert "mul2dsp" not in bare
+    inv = bitstream.inventory_script(cfg, pll, 25125000, coarse, "o.il").splitlines()
+    assert inv[-1] == "tee -q -o o.il dump t:$mul" and "alumacc" not in inv
+
+
+def test_timing_verdict_with_the_dsp_timed_figure():
+    pnr = {"clocks": {"clk": {"fmax_mhz": 37.6, "constraint_mhz": 25.12, "pass": True}},
+           "routed": True, "exit": 0}
+    good = {"dsp_timed": {"fmax_mhz": 36.3}, "untimed": []}
+    assert bitstream.timing_verdict(25.125, pnr, {"fmax_mhz": 36.3}, good) == []
+    slow = {"dsp_timed": {"fmax_mhz": 24.0}, "untimed": ["SB_MAC16_MAS_U_16X16_BYPASS"]}
+    problems = bitstream.timing_verdict(25.125, pnr, {"fmax_mhz": 36.3}, slow)
+    assert any("DSP-timed Fmax 24.00" in p for p in problems)
+    assert any("no timing data" in p for p in problems)
+    assert any("no DSP-timed figure" in p for p in bitstream.timing_verdict(25.125, pnr, {"fmax_mhz": 36.3}, {}))

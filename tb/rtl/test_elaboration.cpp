@@ -14,6 +14,7 @@
 #include <regex>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -50,7 +51,13 @@ bool shader_top(const std::string& top) {
     return top.rfind("polardot_shader", 0) == 0 || top == "polardot_ram" ||
            top == "polardot_check_file";
 }
+// The video board's core and its units (the manifest's fileset "video").
+bool video_top(const std::string& top) {
+    return top.rfind("polardot_video", 0) == 0 || top == "polardot_sphere_src" ||
+           top == "polardot_dither4" || top == "polardot_crc32";
+}
 std::string rtl_files(const std::string& top) {
+    if (video_top(top)) return std::string(" ") + manifest::kVideoFiles;
     if (shader_top(top)) return std::string(" ") + manifest::kShaderFiles;
     return std::string(" ") + manifest::kAllFiles + " " + manifest::kBoardFiles;
 }
@@ -76,20 +83,29 @@ struct Elab {
     Params params;
     bool empty_table = false;
 
-    std::string empty_file{};  // the shader: which of its three tables is left empty
+    std::string empty_file{};  // the shader, the video board: which table is left empty
 
     Params all() const {
         Params p = params;
         const std::string t = table_param(top);
         if (!t.empty() && !empty_table) p.emplace_back(t, "\"" + kProm + "\"");
+        std::vector<std::pair<const char*, std::string>> tables;
         if (top == "polardot_shader") {
-            const std::pair<const char*, std::string> tables[] = {
-                {"PROM_FILE", kProm},
-                {"BUMP_FILE", kPromDir + "/polardot_shader_bump_b5_p8.hex"},
-                {"SPEC_FILE", kPromDir + "/polardot_shader_spec_s10.hex"}};
-            for (const auto& [name, path] : tables)
-                if (empty_file != name) p.emplace_back(name, "\"" + path + "\"");
+            tables = {{"PROM_FILE", kProm},
+                      {"BUMP_FILE", kPromDir + "/polardot_shader_bump_b5_p8.hex"},
+                      {"SPEC_FILE", kPromDir + "/polardot_shader_spec_s10.hex"}};
+        } else if (top == "polardot_video_board") {
+            tables = {{"PROM_FILE", kProm},
+                      {"BUMP_FILE", kPromDir + "/polardot_shader_bump_b4_p8.hex"},
+                      {"SPEC_FILE", kPromDir + "/polardot_shader_spec_s10.hex"},
+                      {"LINE_FILE", kPromDir + "/polardot_video_line_r200.hex"},
+                      {"ASIN_FILE", kPromDir + "/polardot_video_asin_q9.hex"}};
+        } else if (top == "polardot_sphere_src") {
+            tables = {{"LINE_FILE", kPromDir + "/polardot_video_line_r200.hex"},
+                      {"ASIN_FILE", kPromDir + "/polardot_video_asin_q9.hex"}};
         }
+        for (const auto& [name, path] : tables)
+            if (empty_file != name) p.emplace_back(name, "\"" + path + "\"");
         return p;
     }
 };
@@ -318,6 +334,59 @@ std::vector<Rejected> rejected_values() {
     }
     board_both("polardot_ram", "WIDTH", 1, 64);
     board_both("polardot_ram", "ADDR_W", 1, 16);
+    // The video board (docs/formats.md, "The video board"): its core's own
+    // parameters and tables, the beam's counts, the scene's.
+    board("polardot_video_board", "ALPHA_L", "ALPHA_L", "-1", "-1", 0, 4095);
+    board("polardot_video_board", "ALPHA_L", "ALPHA_L", "4096", "4096", 0, 4095);
+    board("polardot_video_board", "BETA_L0", "BETA_L0", "4096", "4096", 0, 4095);
+    board_both("polardot_video_board", "STEP", -4095, 4095);
+    board_both("polardot_video_board", "FIFO_LOG2", 6, 8);
+    for (const char* table : {"LINE_FILE", "ASIN_FILE"}) {
+        for (const char* top : {"polardot_video_board", "polardot_sphere_src"}) {
+            v.push_back({top, table, "", "", {},
+                         std::string("polardot_sphere_src: ") + table + " is empty; give the absolute path",
+                         std::string("polardot: ") + table + " is empty; give the absolute path"});
+        }
+    }
+    v.push_back({"polardot_video_board", "BUMP_FILE", "", "", {},
+                 "polardot_shader: BUMP_FILE is empty; give the absolute path",
+                 "polardot: BUMP_FILE is empty; give the absolute path"});
+    // The beam: each count below its range alone; above it, with the
+    // others at their smallest, so that the line or frame still fits 4096
+    // (H_ACTIVE, V_ACTIVE) or does not (the porches and syncs: Yosys then
+    // stops at the total's message, the simulators print both).
+    const std::string vt = "polardot_video_timing";
+    const std::string total_msg = " is outside its supported range (rtl/polardot_check_range.v)";
+    for (const char* d : {"H", "V"}) {
+        const std::string a = std::string(d) + "_ACTIVE", f = std::string(d) + "_FRONT",
+                          sy = std::string(d) + "_SYNC", b = std::string(d) + "_BACK";
+        const std::string total = a + " + " + f + " + " + sy + " + " + b;
+        const Params smallest{{f, "0"}, {sy, "1"}, {b, "0"}};
+        board(vt, a, a, "0", "0", 1, 4093);
+        v.push_back({vt, a, "4094", "", smallest, vt + ": " + a + " = 4094" + axis_file + " " + range(1, 4093),
+                     "polardot: " + a + total_msg});
+        board(vt, f, f, "-1", "-1", 0, 4094);
+        board(vt, sy, sy, "0", "0", 1, 4095);
+        board(vt, b, b, "-1", "-1", 0, 4094);
+        for (const auto& [p, hi, with] :
+             {std::tuple{f, 4094, Params{{a, "1"}, {sy, "1"}, {b, "0"}}},
+              std::tuple{sy, 4095, Params{{a, "1"}, {f, "0"}, {b, "0"}}},
+              std::tuple{b, 4094, Params{{a, "1"}, {f, "0"}, {sy, "1"}}}}) {
+            const int lo = p == sy ? 1 : 0;
+            const std::string val = std::to_string(hi + 1);
+            v.push_back({vt, p, val, "", with, vt + ": " + p + " = " + val + axis_file + " " + range(lo, hi),
+                         "polardot: " + total + total_msg});
+        }
+        // The counts each in range, their sum not: 4093 + 1 + 1 + 2 = 4097.
+        v.push_back({vt, b, "2", "", {{a, "4093"}, {f, "1"}, {sy, "1"}},
+                     vt + ": " + total + " = 4097" + axis_file + " " + range(2, 4096),
+                     "polardot: " + total + total_msg});
+    }
+    board_both(vt, "HSYNC_POL", 0, 1);
+    board_both(vt, "VSYNC_POL", 0, 1);
+    for (const char* p : {"H_ACTIVE", "V_ACTIVE"}) board_both("polardot_sphere_src", p, 1, 4095);
+    for (const char* p : {"CX", "CY"}) board_both("polardot_sphere_src", p, 0, 4095);
+    board_both("polardot_sphere_src", "R", 1, 256);
     return v;
 }
 
@@ -325,7 +394,9 @@ Elab elab_of(const Rejected& r) {
     Elab e{r.top, r.with, false};
     if (r.param == table_param(r.top)) {
         e.empty_table = true;
-    } else if (r.top == "polardot_shader" && r.value.empty()) {
+    } else if ((r.top == "polardot_shader" || r.top == "polardot_video_board" ||
+                r.top == "polardot_sphere_src") &&
+               r.value.empty()) {
         e.empty_file = r.param;
     } else {
         e.params.emplace_back(r.param, r.value);
@@ -532,6 +603,40 @@ TEST_CASE("each tool accepts the supported extremes", "[elab]") {
             INFO(ry.output);
             CHECK(ry.status == 0);
             CHECK(ry.output.find("ERROR") == std::string::npos);
+        }
+    }
+    SECTION("the video board: its core at the edges of its ranges in Verilator, at the defaults in Icarus and Yosys") {
+        const Params edges{{"ALPHA_L", "4095"}, {"BETA_L0", "0"},   {"STEP", "-4095"},
+                           {"FIFO_LOG2", "6"},  {"H_ACTIVE", "8"},  {"H_FRONT", "0"},
+                           {"H_SYNC", "1"},     {"H_BACK", "0"},    {"V_ACTIVE", "4"},
+                           {"V_FRONT", "0"},    {"V_SYNC", "1"},    {"V_BACK", "0"},
+                           {"CX", "0"},         {"CY", "3"},        {"R", "256"}};
+        for (const Params& p : {Params{}, edges, Params{{"STEP", "4095"}, {"FIFO_LOG2", "8"}}}) {
+            const Elab e{"polardot_video_board", p};
+            const Result r = verilator(e, dir);
+            INFO(describe(e) << "\n" << r.output);
+            CHECK(r.status == 0);
+        }
+        const Elab e{"polardot_video_board", {}};
+        const Result ri = icarus(e, dir);
+        INFO(ri.output);
+        CHECK(ri.status == 0);
+        CHECK(ri.output.find("FATAL") == std::string::npos);
+        const Result ry = yosys(e, dir);
+        INFO(ry.output);
+        CHECK(ry.status == 0);
+        CHECK(ry.output.find("ERROR") == std::string::npos);
+        // The beam's counts at the ends of their ranges: a total of 4096.
+        for (const Params& p :
+             {Params{{"H_ACTIVE", "1"}, {"H_FRONT", "0"}, {"H_SYNC", "1"}, {"H_BACK", "0"},
+                     {"V_ACTIVE", "1"}, {"V_FRONT", "0"}, {"V_SYNC", "1"}, {"V_BACK", "0"}},
+              Params{{"H_ACTIVE", "4093"}, {"H_FRONT", "1"}, {"H_SYNC", "1"}, {"H_BACK", "1"},
+                     {"V_ACTIVE", "1"}, {"V_FRONT", "4094"}, {"V_SYNC", "1"}, {"V_BACK", "0"},
+                     {"HSYNC_POL", "1"}, {"VSYNC_POL", "1"}}}) {
+            const Elab t{"polardot_video_timing", p};
+            const Result r = verilator(t, dir);
+            INFO(describe(t) << "\n" << r.output);
+            CHECK(r.status == 0);
         }
     }
     SECTION("yosys: fig2, paper_fast and (2) with one PROM at 12/12; the checker at the extremes") {

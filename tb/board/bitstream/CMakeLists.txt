@@ -14,7 +14,8 @@
 #                     vectors), about 90 s of a 2-core run that make test's
 #                     15 minutes have no room for
 #   make board-check: label "board": board.bitstream_full_<board>, the corner
-#                     vectors and random ones, over 10^3 a board, 2 vvp each
+#                     vectors and random ones, over 10^3 a board, 2 vvp each;
+#                     board.bitstream_icebreaker-dvi (the video board's build)
 
 # The tools, found here and put first on the scripts' PATH.  iceprog is only
 # for make prog (board/prog.sh).
@@ -94,3 +95,14 @@ add_test(NAME board.bitstream_mutant_hx8k
 set_tests_properties(board.bitstream_mutant_hx8k PROPERTIES
                      TIMEOUT 600 COST 70 ENVIRONMENT "${board_env}" LABELS board
                      FIXTURES_REQUIRED bitstream_hx8k)
+
+# The video board (board/icebreaker-dvi/: rtl/polardot_video_board.v behind
+# the DVI PMOD): its bitstream, nextpnr's and icetime's Fmax and the
+# DSP-timed one (scripts/dsp_timing.py) against the 25.125 MHz pixel clock.
+# Label board (make board-check): a build of about a minute and a half.  Not
+# simulated from its .asc: icebox_vlog emits no SB_MAC16.
+set(dir ${PROJECT_BINARY_DIR}/board/icebreaker-dvi)
+add_test(NAME board.bitstream_icebreaker-dvi
+         COMMAND python3 ${board_py} icebreaker-dvi --out ${dir})
+set_tests_properties(board.bitstream_icebreaker-dvi PROPERTIES
+                     TIMEOUT 900 COST 90 ENVIRONMENT "${board_env}" LABELS board)
