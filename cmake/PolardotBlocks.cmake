@@ -119,6 +119,20 @@ if(POLARDOT_SANITIZE)
   set(POLARDOT_VERILATED_SAN_WAIVER -fno-sanitize=alignment)
 endif()
 
+# polardot_window_test_env(TEST): the environment of a test that opens an
+# SDL2 window (under Xvfb).  Waiver (sanitized builds): SDL2's video and
+# D-Bus libraries, and the X drivers they load, keep a few allocations to
+# the end of the process (libdbus-1's realloc, unnamed modules of a driver
+# unloaded at exit: about 1.3 KB), which LeakSanitizer reports as leaks of
+# the tool.  Leak detection alone is off for these tests; AddressSanitizer's
+# other checks and UBSan stay on, and every other test keeps leak detection.
+function(polardot_window_test_env test)
+  if(POLARDOT_SANITIZE)
+    set_property(TEST ${test} APPEND PROPERTY ENVIRONMENT
+                 "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+  endif()
+endfunction()
+
 # polardot_unity_model(TARGET PREFIX): the C++ Verilator wrote for PREFIX
 # (its classes, fast and slow, and its trace code) compiled as one
 # translation unit: CMake's unity build, one group a model, so that two

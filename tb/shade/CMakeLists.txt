@@ -12,6 +12,7 @@ add_test(NAME shade.window_screenshot
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window_screenshot.sh $<TARGET_FILE:polardot-shade>
                  ${CMAKE_CURRENT_BINARY_DIR}/window)
 set_tests_properties(shade.window_screenshot PROPERTIES LABELS shade TIMEOUT 60)
+polardot_window_test_env(shade.window_screenshot)
 
 # Icarus against Verilator on whole frames (test_shader_icarus.cpp, its bench
 # icarus/tb_shader_file.v): the manifest's Verilated builds of UNIT 0 and 1,

@@ -28,6 +28,7 @@ if(TARGET polardot-video-sim)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window_screenshot.sh
                    $<TARGET_FILE:polardot-video-sim> ${CMAKE_CURRENT_BINARY_DIR}/window)
   set_tests_properties(video.window_screenshot PROPERTIES LABELS video TIMEOUT 60)
+  polardot_window_test_env(video.window_screenshot)
 endif()
 
 # Longer (label board, make board-check): 70 frames, through the light's
