@@ -390,6 +390,24 @@ def describe(job):
         job["outcome"], job["seconds"])
 
 
+def run_jobs(jobs, run_one, describe_one, workers, label):
+    """Run every job on `workers` threads, printing describe_one(job) as
+    each ends, then one summary line "<label>: N of M jobs as expected";
+    returns the results in plan order, the failed ones and the wall time."""
+    start = time.monotonic()
+    results = []
+    with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, workers)) as pool:
+        for job in pool.map(run_one, jobs):
+            print(describe_one(job), flush=True)
+            results.append(job)
+    failed = [j for j in results if not j["passed"]]
+    wall = time.monotonic() - start
+    print("%s: %d of %d jobs as expected in %.1f s%s" % (
+        label, len(results) - len(failed), len(results), wall,
+        "" if not failed else "; FAILED: " + ", ".join(j["name"] for j in failed)))
+    return results, failed, wall
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -415,17 +433,7 @@ def main(argv=None):
     if not jobs:
         print("prove: nothing to run", file=sys.stderr)
         return 2
-    start = time.monotonic()
-    results = []
-    with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
-        for job in pool.map(run_job, jobs):
-            print(describe(job), flush=True)
-            results.append(job)
-    failed = [j for j in results if not j["passed"]]
-    wall = time.monotonic() - start
-    print("formal: %d of %d jobs as expected in %.1f s%s" % (
-        len(results) - len(failed), len(results), wall,
-        "" if not failed else "; FAILED: " + ", ".join(j["name"] for j in failed)))
+    results, failed, wall = run_jobs(jobs, run_job, describe, args.jobs, "formal")
     if args.json:
         for j in results:
             j.pop("out", None)

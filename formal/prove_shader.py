@@ -30,7 +30,6 @@ job as expected, 1 one was not, 2 bad options or a tool that would not run.
                          [--jobs N] [--json FILE]
 """
 import argparse
-import concurrent.futures
 import json
 import os
 import re
@@ -559,17 +558,7 @@ def main(argv=None):
     if not jobs:
         print("prove_shader: nothing to run", file=sys.stderr)
         return 2
-    start = time.monotonic()
-    results = []
-    with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
-        for job in pool.map(run_job, jobs):
-            print(describe(job), flush=True)
-            results.append(job)
-    failed = [j for j in results if not j["passed"]]
-    wall = time.monotonic() - start
-    print("formal shader: %d of %d jobs as expected in %.1f s%s" % (
-        len(results) - len(failed), len(results), wall,
-        "" if not failed else "; FAILED: " + ", ".join(j["name"] for j in failed)))
+    results, failed, wall = prove.run_jobs(jobs, run_job, describe, args.jobs, "formal shader")
     if args.json:
         for j in results:
             j.pop("out", None)
