@@ -7,38 +7,12 @@
 // generation (exit 1 when they differ).
 #include <CLI/CLI.hpp>
 
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <sstream>
 #include <string>
-#include <vector>
 
+#include "polardot/fresh_check.hpp"
 #include "polardot/shader.hpp"
 #include "polardot/tool_cli.hpp"
-
-namespace {
-
-std::string slurp(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw std::runtime_error("cannot read " + path);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-// Write through `write` into a scratch file beside `path`, compare, remove.
-template <class Write>
-bool same_as_fresh(const std::string& path, Write write) {
-    const std::string scratch = path + ".fresh.tmp";
-    write(scratch);
-    const bool same = slurp(scratch) == slurp(path);
-    std::filesystem::remove(scratch);
-    return same;
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
     CLI::App app{
@@ -82,26 +56,11 @@ int main(int argc, char** argv) {
             polardot::write_spec_hex(path, polardot::blinn_spec_bank(params.spec_a, exponent0),
                                      polardot::blinn_spec_bank(params.spec_a, exponent1));
         };
-        int status = 0;
-        if (!bump_file.empty()) {
-            if (!check) {
-                write_bump(bump_file);
-            } else if (!same_as_fresh(bump_file, write_bump)) {
-                std::cerr << "polardot-shader-tables: " << bump_file
-                          << " differs from a fresh bump table (make prom regenerates it)\n";
-                status = 1;
-            }
-        }
-        if (!spec_file.empty()) {
-            if (!check) {
-                write_spec(spec_file);
-            } else if (!same_as_fresh(spec_file, write_spec)) {
-                std::cerr << "polardot-shader-tables: " << spec_file
-                          << " differs from a fresh specular table (make prom regenerates it)\n";
-                status = 1;
-            }
-        }
-        return status;
+        const char* tool = "polardot-shader-tables";
+        const int bump = polardot::write_or_check(tool, bump_file, check, "bump table", write_bump);
+        const int spec =
+            polardot::write_or_check(tool, spec_file, check, "specular table", write_spec);
+        return bump | spec;
     } catch (const std::exception& e) {
         std::cerr << "polardot-shader-tables: " << e.what() << '\n';
         return 2;

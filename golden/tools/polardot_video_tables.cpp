@@ -6,51 +6,12 @@
 // committed files with a fresh generation (exit 1 when they differ).
 #include <CLI/CLI.hpp>
 
-#include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <sstream>
 #include <string>
 
+#include "polardot/fresh_check.hpp"
 #include "polardot/tool_cli.hpp"
 #include "polardot/video.hpp"
-
-namespace {
-
-std::string slurp(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw std::runtime_error("cannot read " + path);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-// Write through `write` into a scratch file beside `path`, compare, remove.
-template <class Write>
-bool same_as_fresh(const std::string& path, Write write) {
-    const std::string fresh = slurp(path);  // first: a missing file is exit 2
-    const std::string scratch = path + ".fresh.tmp";
-    write(scratch);
-    const bool same = slurp(scratch) == fresh;
-    std::filesystem::remove(scratch);
-    return same;
-}
-
-// 0 written or equal, 1 differs.
-template <class Write>
-int write_or_check(const std::string& path, bool check, const char* what, Write write) {
-    if (path.empty()) return 0;
-    if (!check) {
-        write(path);
-        return 0;
-    }
-    if (same_as_fresh(path, write)) return 0;
-    std::cerr << "polardot-video-tables: " << path << " differs from a fresh " << what
-              << " (make prom regenerates it)\n";
-    return 1;
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
     CLI::App app{
@@ -72,10 +33,13 @@ int main(int argc, char** argv) {
         return 2;
     }
     try {
-        const int line = write_or_check(line_file, check, "line table",
-                                        [](const std::string& p) { polardot::write_line_hex(p); });
-        const int asin = write_or_check(asin_file, check, "arcsine table",
-                                        [](const std::string& p) { polardot::write_asin_hex(p); });
+        const char* tool = "polardot-video-tables";
+        const int line =
+            polardot::write_or_check(tool, line_file, check, "line table",
+                                     [](const std::string& p) { polardot::write_line_hex(p); });
+        const int asin =
+            polardot::write_or_check(tool, asin_file, check, "arcsine table",
+                                     [](const std::string& p) { polardot::write_asin_hex(p); });
         return line | asin;
     } catch (const std::exception& e) {
         std::cerr << "polardot-video-tables: " << e.what() << '\n';
